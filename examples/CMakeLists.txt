@@ -1,0 +1,1 @@
+# Example programs (added with the walk, dribble and kick issues).

@@ -1,0 +1,31 @@
+#pragma once
+/// @file
+/// Forward kinematics of a character pose and the joint-coordinate maps.
+
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "soccerbiped/character_model.hpp"
+
+namespace soccerbiped {
+
+/// R_PC of joint `joint` at coordinates `coordinates` (see CharacterPose).
+Eigen::Quaterniond joint_rotation(const JointDef& joint, const Eigen::Vector3d& coordinates);
+
+/// Euler angles (θ0, θ1, θ2) of a ball joint's R_PC about (a0, a1, a2), the
+/// inverse of `joint_rotation` for |θ1| < π/2; the decomposition the joint limits bound.
+Eigen::Vector3d ball_joint_angles(const JointDef& joint, const Eigen::Quaterniond& q_PC);
+
+/// World pose of every body of `model` in `pose`.
+struct BodyPose {
+  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();
+};
+std::vector<BodyPose> forward_kinematics(const CharacterModel& model, const CharacterPose& pose);
+
+/// Centre of mass of `model` in `pose` [m], W.
+Eigen::Vector3d center_of_mass(const CharacterModel& model, const std::vector<BodyPose>& poses);
+
+}  // namespace soccerbiped

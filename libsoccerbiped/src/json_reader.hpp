@@ -1,0 +1,52 @@
+#pragma once
+// Private: a read-only view of a JSON value that knows its JSON-pointer path,
+// so every validation error can name file, path and reason.
+
+#include <string>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+namespace soccerbiped::detail {
+
+class JsonNode {
+ public:
+  JsonNode(const nlohmann::json& value, std::string path, const std::string& source)
+      : value_(&value), path_(std::move(path)), source_(&source) {}
+
+  [[noreturn]] void fail(const std::string& reason) const;
+
+  const std::string& path() const { return path_; }
+  const nlohmann::json& raw() const { return *value_; }
+  bool has(const char* key) const;
+  /// A required member of an object.
+  JsonNode at(const char* key) const;
+  /// An element of an array.
+  JsonNode at(std::size_t index) const;
+  /// Array length; fails unless an array (of `expected` elements when ≥ 0).
+  std::size_t array_size(long expected = -1) const;
+  void require_object() const;
+
+  double number() const;           // finite number
+  double positive() const;         // finite, > 0
+  double non_negative() const;     // finite, ≥ 0
+  int integer() const;
+  bool boolean() const;
+  std::string string() const;
+  Eigen::Vector3d vec3() const;    // array of 3 finite numbers
+  Eigen::Vector3d unit_vec3() const;  // non-zero, returned normalised
+
+ private:
+  const nlohmann::json* value_;
+  std::string path_;
+  const std::string* source_;
+};
+
+/// Parses text; malformed JSON fails with the parser's position.
+nlohmann::json parse_json_text(const std::string& text, const std::string& source);
+/// Reads a whole file; fails with DataError(source = path) if unreadable.
+std::string read_text_file(const std::string& path);
+/// The file name part of a path (what errors name).
+std::string file_label(const std::string& path);
+
+}  // namespace soccerbiped::detail
