@@ -14,6 +14,7 @@ add_library(soccerbiped_core
   src/data_error.cpp
   src/json_reader.cpp
   src/kinematics.cpp
+  src/pd_servo.cpp
   src/world_config.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_data.cpp)
 add_library(SoccerBiped::core ALIAS soccerbiped_core)

@@ -207,7 +207,7 @@ void read_default_pose(const JsonNode& node, CharacterModel* model) {
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     for (int k = 0; k < dof; ++k) c[k] = value.at(static_cast<std::size_t>(k)).number();
     const Eigen::Vector3d angles =
-        joint.type == JointType::kBall ? ball_joint_angles(joint, joint_rotation(joint, c)) : c;
+        joint.type == JointType::kBall ? joint_angles(joint, joint_rotation(joint, c)) : c;
     for (int k = 0; k < dof; ++k)
       if (angles[k] < joint.lower[k] - 1e-9 || angles[k] > joint.upper[k] + 1e-9)
         value.fail(fmt::format("coordinate {} = {} is outside the joint limits [{}, {}]", k,

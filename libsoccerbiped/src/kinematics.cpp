@@ -21,7 +21,7 @@ Eigen::Quaterniond joint_rotation(const JointDef& joint, const Eigen::Vector3d& 
   return Eigen::Quaterniond::Identity();
 }
 
-Eigen::Vector3d ball_joint_angles(const JointDef& joint, const Eigen::Quaterniond& q_PC) {
+Eigen::Vector3d joint_angles(const JointDef& joint, const Eigen::Quaterniond& q_PC) {
   // Express R_PC in the basis (a0, a1, a2); it is then Rx(θ0)·Ry(θ1)·Rz(θ2).
   Eigen::Matrix3d basis;
   basis << joint.axes[0], joint.axes[1], joint.axes[2];

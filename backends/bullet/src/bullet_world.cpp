@@ -113,6 +113,10 @@ class BulletWorld final : public World {
     info.m_restitutionVelocityThreshold = config_.ball_ground.bounce_velocity;
     info.m_erp2 = config_.character_ground.erp;
     info.m_globalCfm = 0;  // per-point CFM comes from the materials
+    // Rigid-body (ball) penetration is always resolved by split impulse, so the
+    // recovery adds no bounce; Bullet's default uses Baumgarte below 4 cm.
+    info.m_splitImpulse = 1;
+    info.m_splitImpulsePenetrationThreshold = 0;
 
     if (config_.ground) {
       ground_shape_ = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0);
@@ -268,6 +272,9 @@ class BulletWorld final : public World {
     ball->body = std::make_unique<btRigidBody>(ci);
     ball->body->setDamping(0, 0);
     ball->body->setActivationState(DISABLE_DEACTIVATION);
+    // Solve ball contacts only once they touch: Bullet's speculative contacts
+    // (made ~2 mm early) would target e·v − gap/dt and eat the bounce.
+    ball->body->setContactProcessingThreshold(0.0);
     ball->body->setUserIndex(kBall);
     ball->body->setUserIndex2(id);
     world_->addRigidBody(ball->body.get());

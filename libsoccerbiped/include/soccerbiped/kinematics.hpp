@@ -14,9 +14,11 @@ namespace soccerbiped {
 /// R_PC of joint `joint` at coordinates `coordinates` (see CharacterPose).
 Eigen::Quaterniond joint_rotation(const JointDef& joint, const Eigen::Vector3d& coordinates);
 
-/// Euler angles (θ0, θ1, θ2) of a ball joint's R_PC about (a0, a1, a2), the
-/// inverse of `joint_rotation` for |θ1| < π/2; the decomposition the joint limits bound.
-Eigen::Vector3d ball_joint_angles(const JointDef& joint, const Eigen::Quaterniond& q_PC);
+/// Angles (θ0, θ1, θ2) of R_PC = R(a0, θ0)·R(a1, θ1)·R(a2, θ2) about the joint's
+/// axes (a right-handed basis for every joint type): the coordinates the limits
+/// bound. For a hinge θ0 is its angle, for a universal (θ0, θ1); exact for
+/// |θ1| < π/2 and for rotations the joint can make.
+Eigen::Vector3d joint_angles(const JointDef& joint, const Eigen::Quaterniond& q_PC);
 
 /// World pose of every body of `model` in `pose`.
 struct BodyPose {

@@ -24,10 +24,11 @@ struct WorldConfig {
   bool ground = true;                          ///< the field: the plane z = 0
   ContactMaterial character_ground{0.4, 0.0, 0.1, 0.2, 2e-4};
   ContactMaterial character_other{0.4, 0.0, 0.1, 0.2, 2e-4};   ///< character vs character or static box
-  /// Ball contacts are stiffer: a soft contact would eat the bounce of a 0.4 kg ball.
-  ContactMaterial ball_ground{0.4, 0.65, 0.1, 0.2, 1e-5};
-  ContactMaterial ball_character{0.5, 0.65, 0.05, 0.2, 1e-5};
-  ContactMaterial ball_other{0.4, 0.65, 0.1, 0.2, 1e-5};       ///< ball vs static box (posts, bar)
+  /// Ball contacts are stiff: a soft contact would eat the bounce of a 0.4 kg
+  /// ball (ODE at CFM 2e-4 turns a bounce of 0.65 into a measured 0.41).
+  ContactMaterial ball_ground{0.4, 0.65, 0.1, 0.2, 1e-6};
+  ContactMaterial ball_character{0.5, 0.65, 0.1, 0.2, 1e-6};
+  ContactMaterial ball_other{0.4, 0.65, 0.1, 0.2, 1e-6};       ///< ball vs static box (posts, bar)
   /// Iterations of an iterative contact solver (Bullet). ODE uses its direct solver.
   int solver_iterations = 50;
   /// Seed for any engine-internal randomness (ODE's constraint order); reset with the world.

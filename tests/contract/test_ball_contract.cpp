@@ -1,0 +1,104 @@
+// Contract: the ball bounces and rolls the same way on every backend, with
+// the documented restitution and rolling resistance.
+
+#include <cmath>
+#include <map>
+
+#include <catch2/catch.hpp>
+
+#include "soccerbiped/ball.hpp"
+#include "test_backends.hpp"
+
+using namespace soccerbiped;
+using soccerbiped::testing::backend_names;
+using soccerbiped::testing::backends;
+
+namespace {
+
+constexpr double kDt = 1.0 / 2000.0;
+
+// Height of the ball's lowest point at the top of its first bounce [m].
+double first_bounce_height(const std::string& backend, double drop_height) {
+  auto world = backends().create(backend);
+  BallParams params;
+  BallState s0;
+  s0.p_WBl = Eigen::Vector3d(0, 0, drop_height + params.radius);
+  const BallId ball = world->add_ball(params, s0);
+  bool bounced = false;
+  double apex = 0.0;
+  for (int i = 0; i < 20000; ++i) {
+    world->step(kDt);
+    const BallState s = world->ball_state(ball);
+    if (!bounced && s.v_WBl.z() > 0.0) bounced = true;
+    if (bounced) {
+      apex = std::max(apex, s.p_WBl.z());
+      if (s.v_WBl.z() < 0.0) break;
+    }
+  }
+  return apex - params.radius;
+}
+
+struct Roll {
+  Eigen::Vector3d rest;  // where the ball stopped [m]
+  double time;           // when [s]
+};
+
+Roll roll(const std::string& backend, const Eigen::Vector3d& v0) {
+  auto world = backends().create(backend);
+  BallParams params;
+  BallState s0;
+  s0.p_WBl = Eigen::Vector3d(0, 0, params.radius);
+  s0.v_WBl = v0;
+  s0.w_WBl = rolling_angular_velocity(v0, params.radius);
+  const BallId ball = world->add_ball(params, s0);
+  for (int i = 0; i < 60000; ++i) {
+    world->step(kDt);
+    const BallState s = world->ball_state(ball);
+    if (i > 100 && s.v_WBl.head<2>().norm() < 1e-3) return {s.p_WBl, world->time()};
+  }
+  return {world->ball_state(ball).p_WBl, world->time()};
+}
+
+}  // namespace
+
+TEST_CASE("a dropped ball's first bounce matches the documented restitution") {
+  const WorldConfig defaults;
+  const double e = defaults.ball_ground.restitution;
+  std::map<std::string, double> heights;
+  for (const std::string& backend : backend_names()) {
+    INFO("backend " << backend);
+    // Ball centre released at 1 m: its bottom falls 0.89 m.
+    const double drop = 1.0 - BallParams{}.radius;
+    const double h = first_bounce_height(backend, drop);
+    heights[backend] = h;
+    CHECK(h == Approx(e * e * drop).epsilon(0.05));
+  }
+  for (const auto& [a, ha] : heights)
+    for (const auto& [b, hb] : heights) CHECK(ha == Approx(hb).epsilon(0.05));
+}
+
+TEST_CASE("a ball rolling at 3 m/s stops where the rolling resistance says, on every engine") {
+  const BallParams p;
+  const double a = p.rolling_resistance * 9.8 / (p.radius * (1.0 + p.inertia_factor));
+  const double expected = 3.0 * 3.0 / (2.0 * a);
+  std::map<std::string, double> distances;
+  for (const std::string& backend : backend_names()) {
+    INFO("backend " << backend);
+    const Roll r = roll(backend, Eigen::Vector3d(3.0, 0, 0));
+    distances[backend] = r.rest.x();
+    CHECK(r.rest.x() == Approx(expected).epsilon(0.05));
+    CHECK(std::abs(r.rest.y()) < 0.01);
+  }
+  for (const auto& [x, dx] : distances)
+    for (const auto& [y, dy] : distances) CHECK(dx == Approx(dy).epsilon(0.05));
+}
+
+TEST_CASE("a ball launched diagonally keeps its heading") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  const Eigen::Vector3d v0(2.4, 1.8, 0.0);
+  const Roll r = roll(backend, v0);
+  const double heading_change = std::atan2(r.rest.y(), r.rest.x()) - std::atan2(v0.y(), v0.x());
+  CHECK(std::abs(heading_change) < M_PI / 180.0);
+  CHECK(r.rest.head<2>().norm() > 5.0);
+}

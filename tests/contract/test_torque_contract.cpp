@@ -1,0 +1,155 @@
+// Contract: gravity, the joint-torque API (frame, sign, magnitude) and joint
+// limits behave the same on every backend.
+
+#include <cmath>
+#include <map>
+
+#include <catch2/catch.hpp>
+
+#include "soccerbiped/character_loader.hpp"
+#include "soccerbiped/kinematics.hpp"
+#include "test_backends.hpp"
+#include "test_models.hpp"
+
+using namespace soccerbiped;
+using soccerbiped::testing::backend_names;
+using soccerbiped::testing::backends;
+
+namespace {
+
+constexpr double kDt = 1.0 / 2000.0;
+
+WorldConfig space_config() {  // no gravity, no ground
+  WorldConfig c;
+  c.gravity_W.setZero();
+  c.ground = false;
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("a free body falls with g") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  WorldConfig config;
+  config.ground = false;
+  auto world = backends().create(backend, config);
+  const CharacterModel box = soccerbiped::testing::single_body_model();
+  const CharacterId id = world->add_character(box, box.default_pose);
+  BallState ball0;
+  ball0.p_WBl = Eigen::Vector3d(3, 0, 5);
+  const BallId ball = world->add_ball(BallParams{}, ball0);
+  const int steps = 2000;  // 1 s
+  for (int i = 0; i < steps; ++i) world->step(kDt);
+  CharacterState s;
+  world->read_character_state(id, &s);
+  const double t = steps * kDt;
+  CHECK(world->time() == Approx(t));
+  CHECK(world->steps() == steps);
+  CHECK(s.bodies[0].v_WB.z() / t == Approx(-9.8).epsilon(0.005));
+  CHECK(s.bodies[0].p_WB.z() - 5.0 == Approx(-0.5 * 9.8 * t * t).epsilon(0.005));
+  CHECK(world->ball_state(ball).v_WBl.z() / t == Approx(-9.8).epsilon(0.005));
+}
+
+TEST_CASE("a hinge torque gives the relative acceleration the inertias predict") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  auto world = backends().create(backend, space_config());
+  const CharacterModel model = soccerbiped::testing::two_body_hinge_model();
+  const CharacterId id = world->add_character(model, model.default_pose);
+  const double tau = 0.5;  // [N·m] about +y
+  const int steps = 200;
+  const Eigen::Vector3d torque(0, tau, 0);
+  for (int i = 0; i < steps; ++i) {
+    world->add_joint_torques(id, &torque, 1);
+    world->step(kDt);
+  }
+  CharacterState s;
+  world->read_character_state(id, &s);
+  // Anchor at both COMs: each body spins about its own COM; α_rel = τ (1/I_a + 1/I_b).
+  const double i_a = model.bodies[0].inertia_B.y();
+  const double i_b = model.bodies[1].inertia_B.y();
+  const double alpha_expected = tau * (1.0 / i_a + 1.0 / i_b);
+  const double alpha_measured = s.joints[0].w_PC_P.y() / (steps * kDt);
+  CHECK(alpha_measured == Approx(alpha_expected).epsilon(0.02));
+  // The child turns positively about the axis, the parent negatively.
+  CHECK(s.bodies[1].w_WB.y() > 0);
+  CHECK(s.bodies[0].w_WB.y() < 0);
+  CHECK(s.bodies[1].w_WB.y() == Approx(tau / i_b * steps * kDt).epsilon(0.02));
+}
+
+TEST_CASE("a positive torque about each documented joint axis turns the child positively") {
+  const CharacterModel& model = default_character();
+  const CharacterPose pose = soccerbiped::testing::mid_range_pose(model);
+  for (std::size_t j = 0; j < model.joints.size(); ++j) {
+    const JointDef& joint = model.joints[j];
+    for (int k = 0; k < joint.dof(); ++k) {
+      // The axis in the parent frame at this pose: the universal's second axis
+      // is carried by the first rotation.
+      Eigen::Vector3d axis_P = joint.axes[k];
+      if (joint.type == JointType::kUniversal && k == 1)
+        axis_P = Eigen::AngleAxisd(pose.joint_coordinates[j].x(), joint.axes[0]) * axis_P;
+      std::map<std::string, Eigen::Vector3d> deltas;
+      for (const std::string& backend : backend_names()) {
+        INFO("backend " << backend << ", joint " << joint.name << ", axis " << k);
+        auto world = backends().create(backend, space_config());
+        const CharacterId id = world->add_character(model, pose);
+        CharacterState s;
+        world->read_character_state(id, &s);
+        const Eigen::Vector3d angles0 = joint_angles(joint, s.joints[j].q_PC);
+        std::vector<Eigen::Vector3d> tau(model.joints.size(), Eigen::Vector3d::Zero());
+        for (int i = 0; i < 20; ++i) {
+          tau[j] = s.bodies[joint.parent].q_WB * axis_P;  // 1 N·m, W
+          world->add_joint_torques(id, tau.data(), static_cast<int>(tau.size()));
+          world->step(kDt);
+          world->read_character_state(id, &s);
+        }
+        const Eigen::Vector3d delta = joint_angles(joint, s.joints[j].q_PC) - angles0;
+        CHECK(delta[k] > 0);
+        CHECK(s.joints[j].w_PC_P.dot(axis_P) > 0);
+        deltas[backend] = delta;
+      }
+      // Off-axis motion is real (bent limbs couple the axes), but every engine
+      // must produce the same motion: that pins frame and sign together.
+      for (const auto& [a, da] : deltas)
+        for (const auto& [b, db] : deltas) {
+          INFO(joint.name << " axis " << k << ": " << a << " vs " << b);
+          CHECK((da - db).norm() <= 0.02 * da.norm());
+        }
+    }
+  }
+}
+
+TEST_CASE("a large torque does not push the knee past its limits") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  const CharacterModel& model = default_character();
+  const int knee = model.joint_index("lKnee");
+  const JointDef& joint = model.joints[knee];
+  struct Case { double start; double torque; };
+  // Straight knee forced backward; bent knee forced further into flexion.
+  for (const Case c : {Case{0.0, -500.0}, Case{2.3, 500.0}}) {
+    INFO("start " << c.start << " rad, torque " << c.torque << " N·m");
+    auto world = backends().create(backend, space_config());
+    CharacterPose pose = model.zero_pose();
+    pose.joint_coordinates[knee].x() = c.start;
+    const CharacterId id = world->add_character(model, pose);
+    std::vector<Eigen::Vector3d> tau(model.joints.size(), Eigen::Vector3d::Zero());
+    CharacterState s;
+    double lowest = 1e9, highest = -1e9;
+    for (int i = 0; i < 1000; ++i) {  // 0.5 s
+      world->read_character_state(id, &s);
+      const double angle = joint_angles(joint, s.joints[knee].q_PC).x();
+      lowest = std::min(lowest, angle);
+      highest = std::max(highest, angle);
+      tau[knee] = s.bodies[joint.parent].q_WB * (c.torque * joint.axes[0]);
+      world->add_joint_torques(id, tau.data(), static_cast<int>(tau.size()));
+      world->step(kDt);
+    }
+    CHECK(lowest >= joint.lower[0] - 0.05);
+    CHECK(highest <= joint.upper[0] + 0.05);
+    // And the torque really drove the knee to the stop it pushes against.
+    if (c.torque < 0) CHECK(lowest < joint.lower[0] + 0.01);
+    else CHECK(highest > joint.upper[0] - 0.01);
+  }
+}

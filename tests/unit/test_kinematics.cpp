@@ -1,0 +1,80 @@
+// Joint coordinate maps, forward kinematics and derived snapshot quantities.
+
+#include <catch2/catch.hpp>
+
+#include "soccerbiped/character_loader.hpp"
+#include "soccerbiped/character_state.hpp"
+#include "soccerbiped/kinematics.hpp"
+
+using namespace soccerbiped;
+
+TEST_CASE("joint coordinates round-trip through rotations on every joint type") {
+  const CharacterModel& m = default_character();
+  const Eigen::Vector3d c(0.3, -0.2, 0.15);
+  for (const JointDef& j : m.joints) {
+    Eigen::Vector3d coords = Eigen::Vector3d::Zero();
+    for (int k = 0; k < j.dof(); ++k) coords[k] = c[k];
+    const Eigen::Quaterniond q = joint_rotation(j, coords);
+    const Eigen::Vector3d angles = joint_angles(j, q);
+    if (j.type == JointType::kBall) {
+      // Ball coordinates are a rotation vector; compare the rotations instead.
+      const Eigen::Quaterniond back(Eigen::AngleAxisd(angles[0], j.axes[0]) *
+                                    Eigen::AngleAxisd(angles[1], j.axes[1]) *
+                                    Eigen::AngleAxisd(angles[2], j.axes[2]));
+      CHECK(back.angularDistance(q) < 1e-12);
+    } else {
+      for (int k = 0; k < 3; ++k) CHECK(angles[k] == Approx(coords[k]).margin(1e-12));
+    }
+  }
+}
+
+TEST_CASE("a positive hinge coordinate is a right-handed rotation about its axis") {
+  const CharacterModel& m = default_character();
+  const JointDef& knee = m.joints[m.joint_index("lKnee")];
+  CHECK(knee.axes[0].isApprox(Eigen::Vector3d::UnitY()));
+  // Knee flexion (positive) swings the shank's downward axis backward (−x).
+  const Eigen::Vector3d down = joint_rotation(knee, Eigen::Vector3d(0.5, 0, 0)) * -Eigen::Vector3d::UnitZ();
+  CHECK(down.x() < -0.4);
+}
+
+TEST_CASE("zero-pose geometry matches bipV2 mapped to z up") {
+  const CharacterModel& m = default_character();
+  CharacterPose pose = m.zero_pose();
+  pose.p_WR = Eigen::Vector3d(0, 0, 1.035);
+  const auto poses = forward_kinematics(m, pose);
+  auto p = [&](const char* name) { return poses[m.body_index(name)].p_WB; };
+  // Joint heights from bipV2: hips 0.985, knees 0.515, ankles 0.055.
+  const JointDef& hip = m.joints[m.joint_index("lHip")];
+  CHECK((p("pelvis") + hip.anchor_P).z() == Approx(0.985));
+  CHECK(p("lLowerLeg").z() + m.joints[m.joint_index("lKnee")].anchor_C.z() == Approx(0.515));
+  CHECK(p("lFoot").z() + m.joints[m.joint_index("lAnkle")].anchor_C.z() == Approx(0.055));
+  CHECK(p("lUpperLeg").y() == Approx(0.1));
+  CHECK(p("rUpperLeg").y() == Approx(-0.1));
+  // The toe sphere's bottom touches z = 0 in this placement.
+  CHECK(p("lToes").z() - 0.005 - 0.01 == Approx(0.0).margin(1e-12));
+}
+
+TEST_CASE("the snapshot derives joint states and COM from body states") {
+  const CharacterModel& m = default_character();
+  const CharacterPose pose = m.default_pose;
+  const auto poses = forward_kinematics(m, pose);
+  CharacterState s;
+  s.resize_for(m);
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    s.bodies[i].p_WB = poses[i].p_WB;
+    s.bodies[i].q_WB = poses[i].q_WB;
+    s.bodies[i].v_WB = Eigen::Vector3d(0.5, 0, 0);
+  }
+  s.bodies[m.body_index("lFoot")].contact.from_ground_W = Eigen::Vector3d(1, 2, 300);
+  s.bodies[m.body_index("lToes")].contact.from_ground_W = Eigen::Vector3d(0, 0, 50);
+  complete_character_state(m, &s);
+  for (std::size_t j = 0; j < m.joints.size(); ++j) {
+    const Eigen::Quaterniond expect = joint_rotation(m.joints[j], pose.joint_coordinates[j]);
+    CHECK(s.joints[j].q_PC.angularDistance(expect) < 1e-12);
+    CHECK(s.joints[j].w_PC_P.norm() < 1e-12);
+  }
+  CHECK((s.p_WCom - center_of_mass(m, poses)).norm() < 1e-12);
+  CHECK(s.v_WCom.isApprox(Eigen::Vector3d(0.5, 0, 0)));
+  CHECK(s.foot_grf_W[0].isApprox(Eigen::Vector3d(1, 2, 350)));
+  CHECK(s.foot_grf_W[1].isZero());
+}
