@@ -40,12 +40,13 @@ catch_discover_tests(soccerbiped_contract_tests TEST_PREFIX "contract: " PROPERT
 
 # ---- the installed package, used from an out-of-tree consumer -------------
 if(SOCCERBIPED_PACKAGE_TEST)
+  string(REPLACE ";" "," _sb_components "${SOCCERBIPED_BUILT_COMPONENTS}")
   add_test(NAME "package: install and build an out-of-tree consumer"
     COMMAND ${CMAKE_COMMAND}
       -DSB_BUILD_DIR=${PROJECT_BINARY_DIR}
       -DSB_CONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package/consumer
       -DSB_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package
-      -DSB_COMPONENTS=${SOCCERBIPED_BUILT_COMPONENTS}
+      -DSB_COMPONENTS=${_sb_components}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer_test.cmake)
   set_tests_properties("package: install and build an out-of-tree consumer" PROPERTIES LABELS package)
 endif()

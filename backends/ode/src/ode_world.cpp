@@ -7,6 +7,9 @@
 
 #include <array>
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstring>
 #include <deque>
 #include <mutex>
 #include <vector>
@@ -39,9 +42,22 @@ void quat_to_ode(const Eigen::Quaterniond& q, dQuaternion out) {
   out[3] = q.z();
 }
 
+// ODE reports "zero length vector in dRFrom2Axes" whenever a universal joint's
+// first axis is set while the second is still unset: harmless, and every
+// character has two. Everything else ODE says goes to stderr as before.
+void ode_message(int errnum, const char* msg, va_list ap) {
+  if (std::strstr(msg, "dRFrom2Axes") != nullptr) return;
+  std::fprintf(stderr, "ODE Message %d: ", errnum);
+  std::vfprintf(stderr, msg, ap);
+  std::fputc('\n', stderr);
+}
+
 void init_ode_once() {
   static std::once_flag flag;
-  std::call_once(flag, [] { dInitODE2(0); });
+  std::call_once(flag, [] {
+    dInitODE2(0);
+    dSetMessageHandler(&ode_message);
+  });
   dAllocateODEDataForThread(dAllocateMaskAll);
 }
 
