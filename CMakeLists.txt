@@ -45,6 +45,15 @@ if(SOCCERBIPED_WITH_BULLET)
   list(APPEND SOCCERBIPED_BUILT_COMPONENTS bullet)
 endif()
 
+# Every built backend, for the example programs and the tests.
+configure_file(cmake/builtin_backends.hpp.in
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/soccerbiped_builtin_backends.hpp)
+add_library(soccerbiped_builtin_backends INTERFACE)
+target_include_directories(soccerbiped_builtin_backends INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(soccerbiped_builtin_backends INTERFACE SoccerBiped::core
+  $<$<BOOL:${SOCCERBIPED_WITH_ODE}>:SoccerBiped::ode>
+  $<$<BOOL:${SOCCERBIPED_WITH_BULLET}>:SoccerBiped::bullet>)
+
 if(SOCCERBIPED_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

@@ -1,1 +1,11 @@
-# Example programs (added with the walk, dribble and kick issues).
+# Thin example programs over the library: parse the command line, build a
+# scenario, run it through the core's runner, print the report.
+find_package(CLI11 REQUIRED)
+
+add_library(soccerbiped_example_common STATIC common/example_cli.cpp)
+target_include_directories(soccerbiped_example_common PUBLIC common)
+target_link_libraries(soccerbiped_example_common PUBLIC soccerbiped_builtin_backends CLI11::CLI11 PRIVATE fmt::fmt)
+
+add_executable(soccerbiped-walk walk/main.cpp)
+target_link_libraries(soccerbiped-walk PRIVATE soccerbiped_example_common)
+install(TARGETS soccerbiped-walk RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,9 +1,18 @@
 # The physics-agnostic core. Depends on Eigen (public), fmt and nlohmann_json.
 
-set(SB_EMBED_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/data/characters/biped90.json)
-file(READ ${SB_EMBED_SOURCE} SB_EMBED_TEXT)
-configure_file(src/embedded_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_data.cpp @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SB_EMBED_SOURCE})
+# The default data files are compiled in, so the library works without them on disk.
+set(SB_EMBEDDED_SOURCES "")
+function(sb_embed file symbol)
+  set(SB_EMBED_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/data/${file})
+  set(SB_EMBED_SYMBOL ${symbol})
+  file(READ ${SB_EMBED_SOURCE} SB_EMBED_TEXT)
+  configure_file(src/embedded_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_${symbol}.cpp @ONLY)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SB_EMBED_SOURCE})
+  set(SB_EMBEDDED_SOURCES ${SB_EMBEDDED_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/embedded_${symbol}.cpp PARENT_SCOPE)
+endfunction()
+sb_embed(characters/biped90.json kBiped90Json)
+sb_embed(controllers/walk.json kWalkJson)
+sb_embed(controllers/walk4.json kWalk4StateJson)
 
 add_library(soccerbiped_core
   src/backend_registry.cpp
@@ -11,12 +20,19 @@ add_library(soccerbiped_core
   src/character_loader.cpp
   src/character_model.cpp
   src/character_state.cpp
+  src/cli_values.cpp
+  src/curve.cpp
   src/data_error.cpp
+  src/fall_detector.cpp
   src/json_reader.cpp
+  src/heading.cpp
   src/kinematics.cpp
   src/pd_servo.cpp
+  src/walk_controller.cpp
+  src/walk_controller_loader.cpp
+  src/walk_scenario.cpp
   src/world_config.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/embedded_data.cpp)
+  ${SB_EMBEDDED_SOURCES})
 add_library(SoccerBiped::core ALIAS soccerbiped_core)
 set_target_properties(soccerbiped_core PROPERTIES EXPORT_NAME core OUTPUT_NAME soccerbiped)
 target_compile_features(soccerbiped_core PUBLIC cxx_std_17)

@@ -21,15 +21,7 @@ catch_discover_tests(soccerbiped_unit_tests TEST_PREFIX "unit: " PROPERTIES LABE
 # ---- backend contract suite: the same tests on every built backend -------
 add_library(soccerbiped_test_support STATIC support/test_backends.cpp support/test_models.cpp)
 target_include_directories(soccerbiped_test_support PUBLIC support)
-target_link_libraries(soccerbiped_test_support PUBLIC SoccerBiped::core)
-if(SOCCERBIPED_WITH_ODE)
-  target_link_libraries(soccerbiped_test_support PUBLIC SoccerBiped::ode)
-  target_compile_definitions(soccerbiped_test_support PRIVATE SOCCERBIPED_HAVE_ODE=1)
-endif()
-if(SOCCERBIPED_WITH_BULLET)
-  target_link_libraries(soccerbiped_test_support PUBLIC SoccerBiped::bullet)
-  target_compile_definitions(soccerbiped_test_support PRIVATE SOCCERBIPED_HAVE_BULLET=1)
-endif()
+target_link_libraries(soccerbiped_test_support PUBLIC soccerbiped_builtin_backends)
 
 add_executable(soccerbiped_contract_tests
   contract/test_ball_contract.cpp

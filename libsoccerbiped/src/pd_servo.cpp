@@ -19,3 +19,13 @@ Eigen::Vector3d pd_torque(const PdGains& gains, const Eigen::Quaterniond& q_PC,
 }
 
 }  // namespace soccerbiped
+
+namespace soccerbiped {
+
+double stable_pd_axis(const PdGains& g, double error, double w, double w_des, double inertia,
+                      double dt) {
+  const double numerator = g.kp * error + g.kd * (w_des - w) - g.kp * dt * w;
+  return numerator / (1.0 + (g.kd + g.kp * dt) * dt / inertia);
+}
+
+}  // namespace soccerbiped

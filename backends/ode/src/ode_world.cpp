@@ -46,7 +46,7 @@ void quat_to_ode(const Eigen::Quaterniond& q, dQuaternion out) {
 // first axis is set while the second is still unset: harmless, and every
 // character has two. Everything else ODE says goes to stderr as before.
 void ode_message(int errnum, const char* msg, va_list ap) {
-  if (std::strstr(msg, "dRFrom2Axes") != nullptr) return;
+  if (std::strstr(msg, "zero length vector") != nullptr) return;
   std::fprintf(stderr, "ODE Message %d: ", errnum);
   std::vfprintf(stderr, msg, ap);
   std::fputc('\n', stderr);

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// Proportional-derivative joint servo on relative orientations.
+/// Proportional-derivative joint servo on relative orientations, in an
+/// explicit and a stable (implicit-damping) form.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -11,6 +12,12 @@ namespace soccerbiped {
 struct PdGains {
   double kp = 300.0;  ///< [N·m/rad]
   double kd = 30.0;   ///< [N·m·s/rad]
+};
+
+/// How a PD torque is evaluated.
+enum class PdMode {
+  kExplicit,  ///< τ = kp·e + kd·(ω_des − ω): unstable on light bodies once kd·dt/I ≳ 2
+  kStable,    ///< the same law evaluated at the end of the step (implicit in ω), stable for any gains
 };
 
 /// Rotation vector of the shortest rotation taking `from` to `to`, in the
@@ -24,5 +31,18 @@ Eigen::Vector3d rotation_error(const Eigen::Quaterniond& from, const Eigen::Quat
 Eigen::Vector3d pd_torque(const PdGains& gains, const Eigen::Quaterniond& q_PC,
                           const Eigen::Vector3d& w_PC_P, const Eigen::Quaterniond& q_PC_des,
                           const Eigen::Vector3d& w_PC_des_P = Eigen::Vector3d::Zero());
+
+/// Stable PD along one axis with effective inertia `inertia` [kg·m²]: the
+/// torque τ that satisfies τ = kp·(e − dt·ω⁺) + kd·(ω_des − ω⁺) with
+/// ω⁺ = ω + dt·τ/I, i.e.
+///   τ = (kp·e + kd·(ω_des − ω) − kp·dt·ω) / (1 + (kd + kp·dt)·dt/I).
+/// It equals the explicit law as dt → 0 and stays stable for any gains.
+double stable_pd_axis(const PdGains& gains, double error, double w, double w_des, double inertia,
+                      double dt);
+
+/// kd·dt/I, the explicit-PD stability ratio (unstable near 2, rings above ~1).
+inline double explicit_pd_ratio(const PdGains& gains, double inertia, double dt) {
+  return gains.kd * dt / inertia;
+}
 
 }  // namespace soccerbiped

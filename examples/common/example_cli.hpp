@@ -1,0 +1,43 @@
+#pragma once
+// The command-line options every example program shares (DESIGN.md), and the
+// report/exit-status conventions: 0 task done, 1 task failed, 2 bad input.
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "soccerbiped/walk_scenario.hpp"
+
+namespace soccerbiped::examples {
+
+struct CommonOptions {
+  std::string backend = "ode";
+  double duration = 20.0;
+  double dt = 1.0 / 2000.0;
+  unsigned seed = 0;
+  std::vector<std::string> pushes;  // "T,FX,FY,FZ,DUR"
+  std::string contact = "engine";
+  std::string character_file, controller_file;
+  std::string report;               // FILE or "-"
+  std::string trace;
+};
+
+/// Adds the shared options to `app`.
+void add_common_options(CLI::App& app, CommonOptions& o);
+
+/// Fills the scenario fields the shared options define; throws DataError for bad values.
+void apply_common_options(const CommonOptions& o, WalkScenario* scenario);
+
+/// Writes the report (to stdout for "-", else to the file) and a human summary
+/// on stderr; returns the exit status (0 success, 1 failure).
+int finish(const CommonOptions& o, const ScenarioReport& report);
+
+/// Runs `body` and maps errors to exit statuses: a CLI11 parse error or a
+/// DataError prints its message and returns 2; --help returns 0.
+template <typename Body>
+int guarded_main(CLI::App& app, int argc, char** argv, Body body);
+
+}  // namespace soccerbiped::examples
+
+#include "example_cli_inl.hpp"

@@ -1,0 +1,92 @@
+#pragma once
+/// @file
+/// The SIMBICON walk controller: state machine of target poses, PD servos,
+/// virtual torso PD realised through the stance hip, balance feedback on the
+/// swing hip and stance ankle, speed and heading steering.
+///
+/// Inputs: a CharacterState (after the last step). Outputs: one joint torque
+/// per joint [N·m], world frame, for World::add_joint_torques. The controller
+/// owns the gait phase, stance and learned feed-forward tables.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "soccerbiped/character_model.hpp"
+#include "soccerbiped/character_state.hpp"
+#include "soccerbiped/walk_controller_def.hpp"
+
+namespace soccerbiped {
+
+/// Walk targets set by a program or a higher-level skill.
+struct WalkCommand {
+  double speed = 0.9;     ///< forward speed [m/s]
+  double heading = 0.0;   ///< direction to face and walk [rad], about world z
+};
+
+class WalkController {
+ public:
+  /// Binds `def` to `model` (joint names resolved, gains checked against `dt`).
+  /// Throws DataError naming the controller file if they do not fit.
+  WalkController(const CharacterModel& model, WalkControllerDef def, double dt);
+
+  /// Computes joint torques for the state after the last step and advances
+  /// the gait by dt. `tau_W` must hold one entry per joint. No allocation.
+  void compute(const CharacterState& state, const WalkCommand& command, Eigen::Vector3d* tau_W);
+
+  /// Warnings found when binding (e.g. explicit PD gains unstable at dt).
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+  // Gait introspection.
+  Side stance() const { return stance_; }
+  double phase() const { return phase_; }
+  int state_index() const { return state_; }
+  int steps_taken() const { return steps_taken_; }
+  /// Heading reference the controller steers to (rate-limited command) [rad].
+  double heading_reference() const { return heading_ref_; }
+  /// The desired velocity the feedback currently uses [m/s], heading frame.
+  double desired_velocity() const { return v_des_; }
+  /// Where the last touch-down put the new stance ankle [m], W.
+  const Eigen::Vector3d& last_footstep_W() const { return last_footstep_W_; }
+  const WalkControllerDef& def() const { return def_; }
+
+ private:
+  struct Component;
+  struct Trajectory;
+  struct BoundState;
+
+  void bind(const CharacterModel& model);
+  void switch_stance(const CharacterState& state);
+  double schedule_duration_scale(double speed) const;
+  double schedule_v_des(double speed) const;
+
+  CharacterModel model_;
+  WalkControllerDef def_;
+  double dt_;
+  std::vector<std::string> warnings_;
+
+  // Resolved per state and stance: joint index of each trajectory (-1: root).
+  std::vector<std::array<std::vector<int>, 2>> joint_of_;
+  std::array<int, 2> hip_{-1, -1}, ankle_{-1, -1}, foot_{-1, -1};  // by side
+  std::vector<int> root_children_;      // joints whose parent is the root
+  std::vector<Eigen::Vector3d> pivot_inertia_C_;  // per joint: child inertia about the pivot, child axes
+  std::vector<bool> character_frame_;   // per joint, this tick
+  std::vector<Eigen::Quaterniond> target_;  // per joint, this tick
+  std::vector<double> strength_;
+
+  Side stance_ = Side::kLeft;
+  int state_ = 0;
+  double phase_ = 0.0;
+  int steps_taken_ = 0;
+  double heading_ref_ = 0.0;
+  bool heading_initialised_ = false;
+  double v_des_ = 0.0;
+  double speed_correction_ = 0.0;
+  double step_time_ = 0.0;
+  Eigen::Vector3d step_start_com_W_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d last_footstep_W_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace soccerbiped

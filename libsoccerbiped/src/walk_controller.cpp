@@ -1,0 +1,285 @@
+#include "soccerbiped/walk_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "soccerbiped/data_error.hpp"
+#include "soccerbiped/heading.hpp"
+
+namespace soccerbiped {
+namespace {
+
+// The joint a SWING_/STANCE_ name means in a stance, or the name itself.
+std::string resolve_joint_name(const std::string& name, Side stance) {
+  const char* stance_prefix = stance == Side::kLeft ? "l" : "r";
+  const char* swing_prefix = stance == Side::kLeft ? "r" : "l";
+  if (name.rfind("SWING_", 0) == 0) return swing_prefix + name.substr(6);
+  if (name.rfind("STANCE_", 0) == 0) return stance_prefix + name.substr(7);
+  return name;
+}
+
+double interpolate_schedule(const std::vector<SpeedPoint>& s, double speed, double SpeedPoint::*field,
+                            double fallback) {
+  if (s.empty()) return fallback;
+  if (speed <= s.front().speed) return s.front().*field;
+  if (speed >= s.back().speed) return s.back().*field;
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    if (speed <= s[i].speed) {
+      const double u = (speed - s[i - 1].speed) / (s[i].speed - s[i - 1].speed);
+      return (1 - u) * s[i - 1].*field + u * s[i].*field;
+    }
+  }
+  return s.back().*field;
+}
+
+}  // namespace
+
+WalkController::WalkController(const CharacterModel& model, WalkControllerDef def, double dt)
+    : model_(model), def_(std::move(def)), dt_(dt) {
+  if (!(dt_ > 0.0) || !std::isfinite(dt_))
+    throw DataError(def_.source, "dt", fmt::format("time step must be > 0, got {}", dt_));
+  bind(model_);
+  state_ = def_.start_state;
+  stance_ = def_.start_stance;
+  speed_correction_ = 0.0;
+}
+
+void WalkController::bind(const CharacterModel& model) {
+  const std::size_t nj = model.joints.size();
+  if (def_.joint_gains.size() != nj)
+    throw DataError(def_.source, "/gains",
+                    fmt::format("{} joint gains for a character with {} joints", def_.joint_gains.size(), nj));
+  joint_of_.resize(def_.states.size());
+  for (std::size_t s = 0; s < def_.states.size(); ++s) {
+    for (int side = 0; side < 2; ++side) {
+      auto& out = joint_of_[s][side];
+      for (std::size_t t = 0; t < def_.states[s].trajectories.size(); ++t) {
+        const std::string& name = def_.states[s].trajectories[t].joint;
+        if (name == "root") {
+          out.push_back(-1);
+          continue;
+        }
+        const std::string resolved = resolve_joint_name(name, static_cast<Side>(side));
+        const int j = model.joint_index(resolved);
+        if (j < 0)
+          throw DataError(def_.source, fmt::format("/states/{}/trajectories/{}/joint", s, t),
+                          fmt::format("'{}' names joint '{}', which character '{}' lacks", name,
+                                      resolved, model.name));
+        out.push_back(j);
+      }
+    }
+  }
+  for (int side = 0; side < 2; ++side) {
+    const char* p = side == 0 ? "l" : "r";
+    hip_[side] = model.joint_index(std::string(p) + "Hip");
+    ankle_[side] = model.joint_index(std::string(p) + "Ankle");
+    if (hip_[side] < 0 || ankle_[side] < 0)
+      throw DataError(def_.source, "/", fmt::format("character '{}' needs joints {}Hip and {}Ankle", model.name, p, p));
+    if (model.joints[hip_[side]].parent != model.root)
+      throw DataError(def_.source, "/", fmt::format("{}Hip must connect a leg to the root body", p));
+  }
+  for (std::size_t j = 0; j < nj; ++j)
+    if (model.joints[j].parent == model.root) root_children_.push_back(static_cast<int>(j));
+
+  // Inertia of each child about its joint pivot, per child axis: the mass a
+  // joint servo accelerates when the rest of the body is still.
+  pivot_inertia_C_.resize(nj);
+  for (std::size_t j = 0; j < nj; ++j) {
+    const BodyDef& c = model.bodies[model.joints[j].child];
+    const Eigen::Vector3d r = model.joints[j].anchor_C;
+    for (int k = 0; k < 3; ++k)
+      pivot_inertia_C_[j][k] = c.inertia_B[k] + c.mass * (r.squaredNorm() - r[k] * r[k]);
+    if (def_.pd_mode == PdMode::kExplicit) {
+      // Check each axis the joint can move about, with that axis's scale.
+      const JointDef& joint = model.joints[j];
+      const JointGainsDef& g = def_.joint_gains[j];
+      for (int k = 0; k < joint.dof(); ++k) {
+        const Eigen::Vector3d a = joint.axes[k].cwiseAbs();
+        const double inertia = a.cwiseProduct(a).dot(pivot_inertia_C_[j]);
+        const double kd = g.gains.kd * a.dot(g.scale) / a.sum();
+        const double ratio = kd * dt_ / inertia;
+        if (ratio > 1.0) {
+          warnings_.push_back(fmt::format(
+              "{}: joint {} axis {}: kd·dt/I = {:.2f} at dt = {} s: the explicit PD {}; use kd below {:.1f} "
+              "or \"pd_mode\": \"stable\"",
+              def_.source, joint.name, k, ratio, dt_, ratio >= 2.0 ? "is unstable" : "rings",
+              inertia / dt_ / std::max(1e-9, a.dot(g.scale) / a.sum())));
+          break;
+        }
+      }
+    }
+  }
+  character_frame_.assign(nj, false);
+  target_.assign(nj, Eigen::Quaterniond::Identity());
+  strength_.assign(nj, 1.0);
+}
+
+double WalkController::schedule_duration_scale(double speed) const {
+  return interpolate_schedule(def_.steering.schedule, speed, &SpeedPoint::duration_scale, 1.0);
+}
+
+double WalkController::schedule_v_des(double speed) const {
+  return interpolate_schedule(def_.steering.schedule, speed, &SpeedPoint::v_des, speed);
+}
+
+void WalkController::compute(const CharacterState& state, const WalkCommand& command,
+                             Eigen::Vector3d* tau_W) {
+  const CharacterModel& m = model_;
+  const GaitStateDef& gs = def_.states[state_];
+  const int st = static_cast<int>(stance_);
+  const int sw = 1 - st;
+  const BodyState& pelvis = state.bodies[m.root];
+
+  // Heading: the reference turns toward the command at a bounded rate.
+  const double heading = heading_of(pelvis.q_WB);
+  if (!heading_initialised_) {
+    heading_ref_ = heading;
+    heading_initialised_ = true;
+  }
+  const double max_turn = def_.steering.heading_rate * dt_;
+  heading_ref_ = wrap_angle(heading_ref_ + std::clamp(wrap_angle(command.heading - heading_ref_), -max_turn, max_turn));
+  const Eigen::Quaterniond q_WC = heading_rotation(heading);
+  const double lead = std::clamp(wrap_angle(heading_ref_ - heading), -def_.steering.swing_frame_lead,
+                                 def_.steering.swing_frame_lead);
+  const Eigen::Quaterniond q_WCsw = heading_rotation(heading + lead);
+
+  // Speed: schedule feed-forward plus the per-step correction.
+  v_des_ = schedule_v_des(command.speed) + speed_correction_;
+  const double duration = gs.duration * schedule_duration_scale(command.speed);
+
+  // Balance feedback inputs in the character frame.
+  const Eigen::Vector3d d_C = q_WC.conjugate() * (state.p_WCom - state.joints[ankle_[st]].anchor_W);
+  const Eigen::Vector3d v_C = q_WC.conjugate() * state.v_WCom;
+  const double phi = std::min(phase_, 1.0);
+
+  // Targets: identity relative to the parent unless a trajectory says otherwise.
+  std::fill(character_frame_.begin(), character_frame_.end(), false);
+  std::fill(target_.begin(), target_.end(), Eigen::Quaterniond::Identity());
+  std::fill(strength_.begin(), strength_.end(), 1.0);
+  Eigen::Quaterniond q_root_C = Eigen::Quaterniond::Identity();
+  double root_strength = 1.0;
+  for (std::size_t t = 0; t < gs.trajectories.size(); ++t) {
+    const TrajectoryDef& traj = gs.trajectories[t];
+    Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+    for (const ComponentDef& c : traj.components) {
+      double angle = c.angle.evaluate(phi);
+      if (c.mirror && stance_ == Side::kRight) angle = -angle;
+      const BalanceFeedbackDef& f = c.feedback;
+      if (f.plane != BalanceFeedbackDef::Plane::kNone) {
+        const int axis = f.plane == BalanceFeedbackDef::Plane::kSagittal ? 0 : 1;
+        const double v_ref = f.relative_to_desired_velocity && axis == 0 ? v_des_ : 0.0;
+        angle += f.cd * std::clamp(d_C[axis], -f.d_limit, f.d_limit) +
+                 f.cv * std::clamp(v_C[axis] - v_ref, -f.v_limit, f.v_limit);
+      }
+      q = q * Eigen::Quaterniond(Eigen::AngleAxisd(angle, c.axis));
+    }
+    const double strength = traj.strength.empty() ? 1.0 : traj.strength.evaluate(phi);
+    const int j = joint_of_[state_][st][t];
+    if (j < 0) {
+      q_root_C = q;
+      root_strength = strength;
+    } else {
+      target_[j] = q;
+      character_frame_[j] = traj.frame == TrajectoryDef::Frame::kCharacter;
+      strength_[j] = strength;
+    }
+  }
+
+  // Joint servos.
+  for (std::size_t j = 0; j < m.joints.size(); ++j) {
+    const JointDef& joint = m.joints[j];
+    const BodyState& parent = state.bodies[joint.parent];
+    const BodyState& child = state.bodies[joint.child];
+    const JointGainsDef& g = def_.joint_gains[j];
+    Eigen::Vector3d e_W, w_W;  // orientation error and relative angular velocity, W
+    if (character_frame_[j]) {
+      const bool swing_leg = m.bodies[joint.child].foot == (sw == 0 ? FootSide::kLeft : FootSide::kRight) ||
+                             static_cast<int>(j) == hip_[sw];
+      const Eigen::Quaterniond q_des_W = (swing_leg ? q_WCsw : q_WC) * target_[j];
+      e_W = rotation_error(child.q_WB, q_des_W);
+      w_W = child.w_WB;  // the heading frame turns slowly: treat it as still
+    } else {
+      e_W = parent.q_WB * rotation_error(state.joints[j].q_PC, target_[j]);
+      w_W = child.w_WB - parent.w_WB;
+    }
+    // Scale and limit in the child frame.
+    const Eigen::Vector3d e_C = child.q_WB.conjugate() * e_W;
+    const Eigen::Vector3d w_C = child.q_WB.conjugate() * w_W;
+    Eigen::Vector3d tau_C;
+    for (int k = 0; k < 3; ++k) {
+      tau_C[k] = def_.pd_mode == PdMode::kStable
+                     ? stable_pd_axis(g.gains, e_C[k], w_C[k], 0.0, pivot_inertia_C_[j][k], dt_)
+                     : g.gains.kp * e_C[k] - g.gains.kd * w_C[k];
+      const double limit = joint.torque_limit[0] * g.scale[k];
+      tau_C[k] = std::clamp(tau_C[k] * g.scale[k] * strength_[j], -limit, limit);
+    }
+    tau_W[j] = child.q_WB * tau_C;
+  }
+
+  // Virtual torso PD on the pelvis, realised through the hips.
+  const Eigen::Quaterniond q_root_des_W = heading_rotation(heading_ref_) * q_root_C;
+  const Eigen::Vector3d e_root_P = pelvis.q_WB.conjugate() * rotation_error(pelvis.q_WB, q_root_des_W);
+  const Eigen::Vector3d w_root_P = pelvis.q_WB.conjugate() * pelvis.w_WB;
+  Eigen::Vector3d tau_root_P;
+  for (int k = 0; k < 3; ++k)
+    tau_root_P[k] = root_strength * def_.root_gains.scale[k] *
+                    (def_.root_gains.gains.kp * e_root_P[k] - def_.root_gains.gains.kd * w_root_P[k]);
+  const Eigen::Vector3d tau_root_W = pelvis.q_WB * tau_root_P;
+  const double f_st = std::max(0.0, state.foot_grf_W[st].z());
+  const double f_sw = std::max(0.0, state.foot_grf_W[sw].z());
+  if (f_st + f_sw > 1e-6) {
+    // The pelvis feels −Σ τ of its child joints; make that sum equal τ_root.
+    Eigen::Vector3d makeup = -tau_root_W;
+    for (int j : root_children_) makeup -= tau_W[j];
+    const double r = f_st / (f_st + f_sw);
+    tau_W[hip_[st]] += r * makeup;
+    tau_W[hip_[sw]] += (1.0 - r) * makeup;
+    for (int side = 0; side < 2; ++side) {
+      const int j = hip_[side];
+      const BodyState& thigh = state.bodies[m.joints[j].child];
+      Eigen::Vector3d t_C = thigh.q_WB.conjugate() * tau_W[j];
+      const double limit = m.joints[j].torque_limit[0];
+      t_C = t_C.cwiseMax(-limit).cwiseMin(limit);
+      tau_W[j] = thigh.q_WB * t_C;
+    }
+  }
+
+  // Advance the gait.
+  phase_ += dt_ / duration;
+  step_time_ += dt_;
+  const bool touched = gs.transition == GaitStateDef::Transition::kFootContact && phase_ > gs.min_phase &&
+                       f_sw > def_.contact_force;
+  if (touched || phase_ >= 1.0) {
+    // Speed correction from the step just finished (after the start-up steps).
+    if (steps_taken_ >= 2 && step_time_ > 0.0) {
+      const Eigen::Vector3d forward_W = heading_rotation(heading_ref_) * Eigen::Vector3d::UnitX();
+      const double measured = (state.p_WCom - step_start_com_W_).dot(forward_W) / step_time_;
+      speed_correction_ = std::clamp(speed_correction_ + def_.steering.speed_gain * (command.speed - measured),
+                                     -def_.steering.speed_correction_limit, def_.steering.speed_correction_limit);
+    }
+    switch_stance(state);
+  }
+}
+
+void WalkController::switch_stance(const CharacterState& state) {
+  const GaitStateDef& gs = def_.states[state_];
+  const Side old = stance_;
+  switch (gs.stance) {
+    case GaitStateDef::StanceRule::kReverse: stance_ = other(stance_); break;
+    case GaitStateDef::StanceRule::kSame: break;
+    case GaitStateDef::StanceRule::kLeft: stance_ = Side::kLeft; break;
+    case GaitStateDef::StanceRule::kRight: stance_ = Side::kRight; break;
+  }
+  if (stance_ != old) {
+    last_footstep_W_ = state.joints[ankle_[static_cast<int>(stance_)]].anchor_W;
+    ++steps_taken_;
+  }
+  state_ = gs.next;
+  phase_ = 0.0;
+  step_time_ = 0.0;
+  step_start_com_W_ = state.p_WCom;
+}
+
+}  // namespace soccerbiped
