@@ -30,6 +30,11 @@ add_executable(soccerbiped_contract_tests
 target_link_libraries(soccerbiped_contract_tests PRIVATE soccerbiped_test_main soccerbiped_test_support)
 catch_discover_tests(soccerbiped_contract_tests TEST_PREFIX "contract: " PROPERTIES LABELS contract)
 
+# ---- scenario tests: the real controllers for seconds to minutes -----------
+add_executable(soccerbiped_scenario_tests scenario/test_walk_scenarios.cpp)
+target_link_libraries(soccerbiped_scenario_tests PRIVATE soccerbiped_test_main soccerbiped_test_support)
+catch_discover_tests(soccerbiped_scenario_tests TEST_PREFIX "scenario: " PROPERTIES LABELS scenario)
+
 # ---- the installed package, used from an out-of-tree consumer -------------
 if(SOCCERBIPED_PACKAGE_TEST)
   string(REPLACE ";" "," _sb_components "${SOCCERBIPED_BUILT_COMPONENTS}")

@@ -1,0 +1,124 @@
+// Scenario tests: the real walk controller on every backend, for tens of
+// seconds of simulated time, asserting the outcomes (never wall time).
+
+#include <cmath>
+
+#include <catch2/catch.hpp>
+
+#include "soccerbiped/character_loader.hpp"
+#include "soccerbiped/heading.hpp"
+#include "soccerbiped/walk_controller_loader.hpp"
+#include "soccerbiped/walk_scenario.hpp"
+#include "test_backends.hpp"
+
+using namespace soccerbiped;
+using soccerbiped::testing::backend_names;
+using soccerbiped::testing::backends;
+
+namespace {
+
+WalkScenario walk(const std::string& backend, double duration) {
+  WalkScenario s;
+  s.backend = backend;
+  s.duration = duration;
+  return s;
+}
+
+// First time after t0 at which the pelvis heading is within `tolerance` of `target`.
+double settle_time(const ScenarioReport& r, double t0, double target, double tolerance) {
+  for (const WalkSample& s : r.samples)
+    if (s.time >= t0 && std::abs(wrap_angle(s.heading - target)) < tolerance) return s.time - t0;
+  return 1e9;
+}
+
+}  // namespace
+
+TEST_CASE("the default walk goes 120 s without falling", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  const ScenarioReport r = run_walk_scenario(walk(backend, 120.0), backends());
+  CHECK_FALSE(r.fell);
+  CHECK(r.sim_time == Approx(120.0));
+  CHECK(r.steps_taken > 200);
+  CHECK(r.distance > 80.0);  // it walks forward, not in place
+}
+
+TEST_CASE("commanded speeds are met within 10 percent", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  const double speed = GENERATE(0.5, 1.0, 1.3);
+  INFO("backend " << backend << ", speed " << speed);
+  WalkScenario s = walk(backend, 60.0);
+  s.speed = speed;
+  const ScenarioReport r = run_walk_scenario(s, backends());
+  REQUIRE_FALSE(r.fell);
+  CHECK(r.mean_speed_along(0.0, 40.0, 60.0) == Approx(speed).epsilon(0.10));
+}
+
+TEST_CASE("heading changes of +90 and -180 degrees settle within 8 s", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  WalkScenario s = walk(backend, 40.0);
+  s.headings = {{10.0, M_PI / 2}, {22.0, -M_PI / 2}};
+  const ScenarioReport r = run_walk_scenario(s, backends());
+  REQUIRE_FALSE(r.fell);
+  const double tol = 10.0 * M_PI / 180.0;
+  CHECK(settle_time(r, 10.0, M_PI / 2, tol) <= 8.0);
+  CHECK(settle_time(r, 22.0, -M_PI / 2, tol) <= 8.0);
+  // And it walks that way afterwards, not just facing it.
+  CHECK(r.mean_speed_along(-M_PI / 2, 32.0, 40.0) > 0.7);
+}
+
+TEST_CASE("the seed's 4-state walk goes 120 s", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  WalkScenario s = walk(backend, 120.0);
+  s.controller = parse_walk_controller(four_state_walk_controller_json(), "walk4.json", default_character());
+  REQUIRE(s.controller->states.size() == 4);
+  const ScenarioReport r = run_walk_scenario(s, backends());
+  CHECK_FALSE(r.fell);
+  CHECK(r.distance > 80.0);
+}
+
+TEST_CASE("with the stable PD the seed's uniform 300/30 on every joint walks 120 s", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  WalkControllerDef def = default_walk_controller(default_character());
+  def.pd_mode = PdMode::kStable;
+  for (JointGainsDef& g : def.joint_gains) g = JointGainsDef{{300.0, 30.0}, Eigen::Vector3d::Ones()};
+  // The virtual torso PD is not a joint: it holds the 70 kg trunk and keeps 3000/300.
+  WalkScenario s = walk(backend, 120.0);
+  s.controller = def;
+  const ScenarioReport r = run_walk_scenario(s, backends());
+  CHECK(r.warnings.empty());
+  CHECK_FALSE(r.fell);
+  CHECK(r.distance > 60.0);
+}
+
+TEST_CASE("the explicit PD warns about the seed's gains on the feet", "[scenario]") {
+  WalkControllerDef def = default_walk_controller(default_character());
+  for (JointGainsDef& g : def.joint_gains) g = JointGainsDef{{300.0, 30.0}, Eigen::Vector3d::Ones()};
+  const WalkController c(default_character(), def, 1.0 / 2000.0);
+  bool ankle = false, toe = false;
+  for (const std::string& w : c.warnings()) {
+    ankle |= w.find("Ankle") != std::string::npos;
+    toe |= w.find("ToeJoint") != std::string::npos;
+  }
+  CHECK(ankle);
+  CHECK(toe);
+  // The default data is clean.
+  CHECK(WalkController(default_character(), default_walk_controller(default_character()), 1.0 / 2000.0)
+            .warnings()
+            .empty());
+}
+
+TEST_CASE("a walk run is deterministic", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  WalkScenario s = walk(backend, 6.0);
+  s.pushes = {{3.0, 0.2, Eigen::Vector3d(100, 80, 0)}};
+  const ScenarioReport a = run_walk_scenario(s, backends());
+  const ScenarioReport b = run_walk_scenario(s, backends());
+  REQUIRE(a.samples.size() == b.samples.size());
+  for (std::size_t i = 0; i < a.samples.size(); ++i) CHECK(a.samples[i].p_WCom == b.samples[i].p_WCom);
+  CHECK(a.footsteps.size() == b.footsteps.size());
+}
