@@ -24,6 +24,7 @@ add_library(soccerbiped_core
   src/curve.cpp
   src/data_error.cpp
   src/fall_detector.cpp
+  src/feedback_error_learning.cpp
   src/json_reader.cpp
   src/heading.cpp
   src/kinematics.cpp

@@ -9,6 +9,8 @@ target_link_libraries(soccerbiped_test_main PUBLIC Catch2::Catch2)
 add_executable(soccerbiped_unit_tests
   unit/test_ball.cpp
   unit/test_character_loader.cpp
+  unit/test_curve_and_stable_pd.cpp
+  unit/test_fel.cpp
   unit/test_kinematics.cpp
   unit/test_pd_servo.cpp
   unit/test_registry.cpp)
@@ -47,3 +49,29 @@ if(SOCCERBIPED_PACKAGE_TEST)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer_test.cmake)
   set_tests_properties("package: install and build an out-of-tree consumer" PROPERTIES LABELS package)
 endif()
+
+# ---- example programs: bad input exits 2 with a message saying what -------
+if(SOCCERBIPED_BUILD_EXAMPLES)
+  function(sb_cli_test name program status pattern)
+    string(REPLACE ";" "|" _args "${ARGN}")
+    add_test(NAME "cli: ${name}" COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${program}>
+      "-DARGS=${_args}" -DSTATUS=${status} "-DPATTERN=${pattern}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.cmake)
+    set_tests_properties("cli: ${name}" PROPERTIES LABELS cli)
+  endfunction()
+  set(_w soccerbiped-walk)
+  sb_cli_test("walk: NaN speed" ${_w} 2 "--speed: must be a finite number" --speed nan --duration 1)
+  sb_cli_test("walk: negative duration" ${_w} 2 "--duration: must be > 0" --duration -3)
+  sb_cli_test("walk: zero dt" ${_w} 2 "--dt: must be > 0" --dt 0)
+  sb_cli_test("walk: unknown backend" ${_w} 2 "unknown backend \\(built: " --backend physx)
+  sb_cli_test("walk: malformed push" ${_w} 2 "--push: 10,abc: 'abc' is not a number" --push 10,abc)
+  sb_cli_test("walk: push with too few numbers" ${_w} 2 "expected 5 comma-separated numbers, got 3" --push 1,2,3)
+  sb_cli_test("walk: push of zero duration" ${_w} 2 "duration must be > 0" --push 1,100,0,0,0)
+  sb_cli_test("walk: unknown option" ${_w} 2 "--bogus" --bogus 1)
+  sb_cli_test("walk: missing controller file" ${_w} 2 "/no/such/walk.json: cannot open file" --controller /no/such/walk.json)
+  sb_cli_test("walk: invalid controller file" ${_w} 2 "bad_walk.json: /states/0/duration: must be > 0, got -0.5"
+    --controller ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_walk.json)
+  sb_cli_test("walk: unwritable report" ${_w} 2 "--report: /no/such/dir/r.json: cannot open file for writing"
+    --report /no/such/dir/r.json --duration 0.1)
+  sb_cli_test("walk: a short walk succeeds" ${_w} 0 "success" --duration 1)
+endif()
+add_subdirectory(benchmarks)

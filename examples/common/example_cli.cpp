@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "soccerbiped/character_loader.hpp"
 #include "soccerbiped/cli_values.hpp"
@@ -28,7 +29,9 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
 }
 
 void apply_common_options(const CommonOptions& o, WalkScenario* s) {
-  if (!builtin_backends().contains(o.backend)) builtin_backends().create(o.backend);  // throws, listing them
+  if (!builtin_backends().contains(o.backend))
+    throw DataError("--backend", o.backend,
+                    fmt::format("unknown backend (built: {})", fmt::join(builtin_backends().names(), ", ")));
   s->backend = o.backend;
   s->duration = require_positive(o.duration, "--duration");
   s->dt = require_positive(o.dt, "--dt");

@@ -3,6 +3,7 @@
 
 #include "example_cli.hpp"
 #include "soccerbiped/cli_values.hpp"
+#include "soccerbiped/data_error.hpp"
 #include "soccerbiped_builtin_backends.hpp"
 
 int main(int argc, char** argv) {
@@ -17,12 +18,25 @@ int main(int argc, char** argv) {
   app.add_option("--heading", heading, "heading to walk [rad], about z")->capture_default_str();
   app.add_option("--turn", turns, "T,RAD: from time T walk with heading RAD; repeatable");
   app.add_option("--speed-at", speeds, "T,V: from time T walk at V m/s; repeatable");
+  std::string fel;
+  double gain_scale = 1.0;
+  std::string fel_load, fel_save;
+  app.add_option("--fel", fel, "feedback error learning: on|off (default: the controller's)");
+  app.add_option("--gain-scale", gain_scale, "multiply every PD gain (e.g. 0.5 for low-gain control)")->capture_default_str();
+  app.add_option("--fel-load", fel_load, "start from learned feed-forward tables (JSON)");
+  app.add_option("--fel-save", fel_save, "write the learned tables at the end (JSON)");
 
   return examples::guarded_main(app, argc, argv, [&] {
     WalkScenario s;
     examples::apply_common_options(common, &s);
     if (app.count("--speed")) s.speed = require_finite(speed, "--speed");
     s.command.heading = require_finite(heading, "--heading");
+    if (fel == "on") s.fel = true;
+    else if (fel == "off") s.fel = false;
+    else if (!fel.empty()) throw DataError("--fel", fel, "expected on or off");
+    s.gain_scale = require_positive(gain_scale, "--gain-scale");
+    s.fel_load_path = fel_load;
+    s.fel_save_path = fel_save;
     for (const std::string& t : turns) {
       const auto v = parse_number_list(t, 2, "--turn");
       s.headings.push_back({v[0], v[1]});

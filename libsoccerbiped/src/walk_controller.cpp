@@ -1,6 +1,7 @@
 #include "soccerbiped/walk_controller.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -19,6 +20,9 @@ std::string resolve_joint_name(const std::string& name, Side stance) {
   if (name.rfind("STANCE_", 0) == 0) return stance_prefix + name.substr(7);
   return name;
 }
+
+// Mirror of an axial vector (a torque) across the sagittal x-z plane.
+Eigen::Vector3d mirror_sagittal(const Eigen::Vector3d& t) { return {-t.x(), t.y(), -t.z()}; }
 
 double interpolate_schedule(const std::vector<SpeedPoint>& s, double speed, double SpeedPoint::*field,
                             double fallback) {
@@ -111,6 +115,28 @@ void WalkController::bind(const CharacterModel& model) {
       }
     }
   }
+  // Joints of each leg: the hip and every joint below it.
+  for (int side = 0; side < 2; ++side) {
+    stance_leg_[side].assign(nj, false);
+    std::vector<bool> in_leg(model.bodies.size(), false);
+    in_leg[model.joints[hip_[side]].child] = true;
+    for (std::size_t j = 0; j < nj; ++j) {
+      if (static_cast<int>(j) == hip_[side] || in_leg[model.joints[j].parent]) {
+        stance_leg_[side][j] = true;
+        in_leg[model.joints[j].child] = true;
+      }
+    }
+  }
+  mirror_joint_.resize(nj);
+  for (std::size_t j = 0; j < nj; ++j) {
+    std::string name = model.joints[j].name;
+    if (name.size() > 1 && (name[0] == 'l' || name[0] == 'r') && std::isupper(static_cast<unsigned char>(name[1])))
+      name[0] = name[0] == 'l' ? 'r' : 'l';
+    const int m = model.joint_index(name);
+    mirror_joint_[j] = m >= 0 ? m : static_cast<int>(j);
+  }
+  if (def_.fel.enabled)
+    fel_ = FeedbackErrorLearner(static_cast<int>(def_.states.size() * (nj + 1)), def_.fel.bins, def_.fel.rate);
   character_frame_.assign(nj, false);
   target_.assign(nj, Eigen::Quaterniond::Identity());
   strength_.assign(nj, 1.0);
@@ -187,7 +213,26 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
     }
   }
 
-  // Joint servos.
+  // Joint servos (plus learned feed-forward, kept in the character frame in
+  // left-stance form so both legs share one table).
+  const bool fel_on = def_.fel.enabled;
+  const int nj = static_cast<int>(m.joints.size());
+  const bool right = stance_ == Side::kRight;
+  auto fel_channel = [&](int j) { return state_ * (nj + 1) + (j == nj ? nj : (right ? mirror_joint_[j] : j)); };
+  const bool swing_foot_airborne = state.foot_grf_W[sw].z() < def_.contact_force;
+  auto apply_fel = [&](int j, Eigen::Vector3d* tau) {
+    const int ch = fel_channel(j);
+    Eigen::Vector3d fb_C = q_WC.conjugate() * *tau;
+    if (right) fb_C = mirror_sagittal(fb_C);
+    Eigen::Vector3d ff_C = fel_.feedforward(ch, phi);
+    // The swing leg learns only in the air: once its foot is down, its errors
+    // are the ground's doing, as in the stance leg.
+    if (j == nj || !stance_leg_[sw][j] || swing_foot_airborne) fel_.observe(ch, phi, fb_C);
+    if (right) ff_C = mirror_sagittal(ff_C);
+    *tau += q_WC * ff_C;
+  };
+  double error_sq = 0.0;
+  int tracked = 0;
   for (std::size_t j = 0; j < m.joints.size(); ++j) {
     const JointDef& joint = m.joints[j];
     const BodyState& parent = state.bodies[joint.parent];
@@ -216,7 +261,17 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
       tau_C[k] = std::clamp(tau_C[k] * g.scale[k] * strength_[j], -limit, limit);
     }
     tau_W[j] = child.q_WB * tau_C;
+    if (static_cast<int>(j) != hip_[st]) {
+      error_sq += e_W.squaredNorm();
+      ++tracked;
+      // The stance leg pushes against the ground and its stops: its errors need
+      // not vanish (a flat foot cannot reach a toe-down target, the straight
+      // knee rests on its stop), so learning there would only wind up.
+      if (fel_on && !stance_leg_[st][j] && (def_.fel.learn_swing_leg || !stance_leg_[sw][j]))
+        apply_fel(static_cast<int>(j), &tau_W[j]);
+    }
   }
+  tracking_error_sq_ = tracked > 0 ? error_sq / tracked : 0.0;
 
   // Virtual torso PD on the pelvis, realised through the hips.
   const Eigen::Quaterniond q_root_des_W = heading_rotation(heading_ref_) * q_root_C;
@@ -226,7 +281,8 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
   for (int k = 0; k < 3; ++k)
     tau_root_P[k] = root_strength * def_.root_gains.scale[k] *
                     (def_.root_gains.gains.kp * e_root_P[k] - def_.root_gains.gains.kd * w_root_P[k]);
-  const Eigen::Vector3d tau_root_W = pelvis.q_WB * tau_root_P;
+  Eigen::Vector3d tau_root_W = pelvis.q_WB * tau_root_P;
+  if (fel_on) apply_fel(nj, &tau_root_W);
   const double f_st = std::max(0.0, state.foot_grf_W[st].z());
   const double f_sw = std::max(0.0, state.foot_grf_W[sw].z());
   if (f_st + f_sw > 1e-6) {
@@ -276,6 +332,7 @@ void WalkController::switch_stance(const CharacterState& state) {
     last_footstep_W_ = state.joints[ankle_[static_cast<int>(stance_)]].anchor_W;
     ++steps_taken_;
   }
+  if (def_.fel.enabled) fel_.flush();  // close the last bins of the finished state
   state_ = gs.next;
   phase_ = 0.0;
   step_time_ = 0.0;

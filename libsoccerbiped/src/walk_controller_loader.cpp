@@ -168,6 +168,7 @@ WalkControllerDef parse_document(const nlohmann::json& doc, const std::string& s
       if (def.fel.bins < 20 || def.fel.bins > 1000)
         f.at("bins").fail(fmt::format("must be in [20, 1000], got {}", def.fel.bins));
     }
+    if (f.has("learn_swing_leg")) def.fel.learn_swing_leg = f.at("learn_swing_leg").boolean();
     if (f.has("rate")) {
       def.fel.rate = f.at("rate").number();
       if (!(def.fel.rate > 0 && def.fel.rate <= 1)) f.at("rate").fail("must be in (0, 1]");

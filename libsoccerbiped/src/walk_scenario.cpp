@@ -30,6 +30,14 @@ void validate(const WalkScenario& s) {
   if (s.speed && (!std::isfinite(*s.speed) || *s.speed < 0 || *s.speed > 3))
     throw DataError("scenario", "speed", fmt::format("must be in [0, 3] m/s, got {}", *s.speed));
   if (!std::isfinite(s.command.heading)) throw DataError("scenario", "heading", "must be finite");
+  if (!(s.gain_scale > 0) || !std::isfinite(s.gain_scale))
+    throw DataError("scenario", "gain_scale", fmt::format("must be > 0, got {}", s.gain_scale));
+}
+
+std::string detail_read(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw DataError(path, "", "cannot open file for reading");
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 nlohmann::json vec(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
@@ -52,6 +60,13 @@ ScenarioReport run_walk_scenario(const WalkScenario& sc, const BackendRegistry& 
   validate(sc);
   const CharacterModel& model = sc.character.bodies.empty() ? default_character() : sc.character;
   WalkControllerDef def = sc.controller ? *sc.controller : default_walk_controller(model);
+  for (JointGainsDef& g : def.joint_gains) {
+    g.gains.kp *= sc.gain_scale;
+    g.gains.kd *= sc.gain_scale;
+  }
+  def.root_gains.gains.kp *= sc.gain_scale;
+  def.root_gains.gains.kd *= sc.gain_scale;
+  if (sc.fel) def.fel.enabled = *sc.fel;
   WorldConfig config = sc.world;
   config.seed = sc.seed;
 
@@ -63,6 +78,10 @@ ScenarioReport run_walk_scenario(const WalkScenario& sc, const BackendRegistry& 
   command.speed = sc.speed ? *sc.speed : def.steering.default_speed;
   WalkController controller(model, std::move(def), sc.dt);
 
+  if (!sc.fel_load_path.empty()) {
+    if (!controller.def().fel.enabled) throw DataError("--fel-load", sc.fel_load_path, "feedback error learning is off");
+    controller.fel().load_json(detail_read(sc.fel_load_path), sc.fel_load_path);
+  }
   int torso = model.body_index("torso");
   if (torso < 0) torso = model.root;
 
@@ -90,6 +109,8 @@ ScenarioReport run_walk_scenario(const WalkScenario& sc, const BackendRegistry& 
   const std::int64_t sample_every = std::max<std::int64_t>(1, std::llround(0.1 / sc.dt));
   const std::int64_t trace_every = std::max<std::int64_t>(1, std::llround(0.005 / sc.dt));
   int last_steps_taken = 0;
+  double tracking_sum = 0.0;
+  std::int64_t tracking_n = 0;
   std::size_t next_heading = 0, next_speed = 0;
 
   const auto wall_start = std::chrono::steady_clock::now();
@@ -106,6 +127,10 @@ ScenarioReport run_walk_scenario(const WalkScenario& sc, const BackendRegistry& 
       if (t >= p.start && t < p.start + p.duration) world->add_body_force(id, torso, p.force_W);
     world->step(sc.dt);
     world->read_character_state(id, &state);
+    if (t >= sc.tracking_window_start) {
+      tracking_sum += controller.tracking_error_sq();
+      ++tracking_n;
+    }
 
     if (controller.steps_taken() != last_steps_taken) {
       last_steps_taken = controller.steps_taken();
@@ -141,7 +166,13 @@ ScenarioReport run_walk_scenario(const WalkScenario& sc, const BackendRegistry& 
   r.mean_speed = r.sim_time > 0 ? r.distance / r.sim_time : 0.0;
   r.steps_taken = controller.steps_taken();
   r.final_heading = heading_of(state.bodies[model.root].q_WB);
+  r.tracking_error_rms = tracking_n > 0 ? std::sqrt(tracking_sum / tracking_n) : 0.0;
   r.success = !r.fell;
+  if (!sc.fel_save_path.empty()) {
+    std::ofstream out(sc.fel_save_path);
+    if (!out) throw DataError("--fel-save", sc.fel_save_path, "cannot open file for writing");
+    out << controller.fel().to_json() << "\n";
+  }
   return r;
 }
 
@@ -165,7 +196,8 @@ std::string report_to_json(const ScenarioReport& r) {
                 {"distance", r.distance},
                 {"mean_speed", r.mean_speed},
                 {"steps_taken", r.steps_taken},
-                {"final_heading", r.final_heading}};
+                {"final_heading", r.final_heading},
+                {"tracking_error_rms", r.tracking_error_rms}};
   j["ball"] = nullptr;
   j["goal"] = nullptr;
   j["warnings"] = r.warnings;

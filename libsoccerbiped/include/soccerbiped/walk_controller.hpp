@@ -16,6 +16,7 @@
 
 #include "soccerbiped/character_model.hpp"
 #include "soccerbiped/character_state.hpp"
+#include "soccerbiped/feedback_error_learning.hpp"
 #include "soccerbiped/walk_controller_def.hpp"
 
 namespace soccerbiped {
@@ -51,6 +52,12 @@ class WalkController {
   /// Where the last touch-down put the new stance ankle [m], W.
   const Eigen::Vector3d& last_footstep_W() const { return last_footstep_W_; }
   const WalkControllerDef& def() const { return def_; }
+  /// Mean squared orientation error of the tracked joints this tick [rad²]
+  /// (every PD-tracked joint except the stance hip, whose torque is the torso's).
+  double tracking_error_sq() const { return tracking_error_sq_; }
+  /// The feed-forward tables (active when def().fel.enabled): save, load, freeze.
+  FeedbackErrorLearner& fel() { return fel_; }
+  const FeedbackErrorLearner& fel() const { return fel_; }
 
  private:
   struct Component;
@@ -75,6 +82,10 @@ class WalkController {
   std::vector<bool> character_frame_;   // per joint, this tick
   std::vector<Eigen::Quaterniond> target_;  // per joint, this tick
   std::vector<double> strength_;
+  std::vector<int> mirror_joint_;       // per joint: the same joint on the other side
+  std::array<std::vector<bool>, 2> stance_leg_;  // by side: joints of that leg
+  FeedbackErrorLearner fel_;
+  double tracking_error_sq_ = 0.0;
 
   Side stance_ = Side::kLeft;
   int state_ = 0;

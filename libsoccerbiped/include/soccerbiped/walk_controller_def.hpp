@@ -93,6 +93,9 @@ struct FelDef {
   bool enabled = false;
   int bins = 100;        ///< phase bins per state (20..1000)
   double rate = 0.1;     ///< α in τ_ff ← (1−α)·τ_ff + α·(τ_ff + τ_fb)
+  /// Also learn on the swing leg (while its foot is in the air). Off by
+  /// default: measured on both engines it destabilises the walk within 6–35 s.
+  bool learn_swing_leg = false;
 };
 
 struct WalkControllerDef {

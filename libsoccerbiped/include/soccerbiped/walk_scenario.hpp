@@ -48,6 +48,14 @@ struct WalkScenario {
   /// Velocity every body starts with [m/s], W: forward and toward the first
   /// stance foot, so the first step starts like a step in progress.
   Eigen::Vector3d initial_velocity_W{0.4, 0.25, 0.0};
+  /// Multiplies every PD gain of the controller, the virtual torso's included.
+  double gain_scale = 1.0;
+  /// Overrides the controller's feedback error learning switch.
+  std::optional<bool> fel;
+  std::string fel_load_path;  ///< learned tables to start from (JSON); empty: none
+  std::string fel_save_path;  ///< where to write the tables at the end; empty: none
+  /// Tracking error is averaged from this time on [s] (after start-up and learning).
+  double tracking_window_start = 20.0;
   bool stop_on_fall = true;
   std::string trace_path;     ///< CSV trace at 200 Hz; empty for none
 };
@@ -79,6 +87,8 @@ struct ScenarioReport {
   double distance = 0.0, mean_speed = 0.0;
   int steps_taken = 0;        ///< footsteps
   double final_heading = 0.0;
+  /// RMS joint orientation tracking error from tracking_window_start on [rad].
+  double tracking_error_rms = 0.0;
   std::vector<std::string> warnings;
   std::vector<WalkSample> samples;
   std::vector<Footstep> footsteps;
