@@ -36,21 +36,8 @@ Eigen::Quaterniond eig(const btQuaternion& q) { return Eigen::Quaterniond(q.w(),
 
 int kind_of(const btCollisionObject* o) { return o->getUserIndex(); }
 
-void accumulate(ContactForces* c, int other, const Eigen::Vector3d& f, bool touching) {
-  switch (other) {
-    case kGround:
-      c->from_ground_W += f;
-      c->touches_ground |= touching;
-      break;
-    case kBall:
-      c->from_ball_W += f;
-      c->touches_ball |= touching;
-      break;
-    default:
-      c->from_other_W += f;
-      c->touches_other |= touching;
-      break;
-  }
+ContactPartner partner_of(int kind) {
+  return kind == kGround ? ContactPartner::kGround : kind == kBall ? ContactPartner::kBall : ContactPartner::kOther;
 }
 
 // A multibody world that stamps the core's contact materials onto every
@@ -487,8 +474,8 @@ class BulletWorld final : public World {
                                   p.m_lateralFrictionDir1 * p.m_appliedImpulseLateral1 +
                                   p.m_lateralFrictionDir2 * p.m_appliedImpulseLateral2;
         const Eigen::Vector3d f_a = eig(impulse) / dt;
-        if (ContactForces* c = record_for(a)) accumulate(c, kind_of(b), f_a, touching);
-        if (ContactForces* c = record_for(b)) accumulate(c, kind_of(a), -f_a, touching);
+        if (ContactForces* c = record_for(a)) c->add(partner_of(kind_of(b)), f_a, touching);
+        if (ContactForces* c = record_for(b)) c->add(partner_of(kind_of(a)), -f_a, touching);
         if (kind_of(a) == kBall && kind_of(b) == kCharacter) balls_[a->getUserIndex2()]->from_character += f_a;
         if (kind_of(b) == kBall && kind_of(a) == kCharacter) balls_[b->getUserIndex2()]->from_character -= f_a;
       }

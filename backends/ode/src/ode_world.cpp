@@ -61,23 +61,8 @@ void init_ode_once() {
   dAllocateODEDataForThread(dAllocateMaskAll);
 }
 
-// Adds `f` to the record matching the kind on the other side of the contact.
-void accumulate(ContactForces* c, Kind other, const Eigen::Vector3d& f) {
-  switch (other) {
-    case Kind::kGround:
-      c->from_ground_W += f;
-      c->touches_ground = true;
-      break;
-    case Kind::kBall:
-      c->from_ball_W += f;
-      c->touches_ball = true;
-      break;
-    case Kind::kCharacter:
-    case Kind::kBox:
-      c->from_other_W += f;
-      c->touches_other = true;
-      break;
-  }
+ContactPartner partner_of(Kind k) {
+  return k == Kind::kGround ? ContactPartner::kGround : k == Kind::kBall ? ContactPartner::kBall : ContactPartner::kOther;
 }
 
 class OdeWorld final : public World {
@@ -472,8 +457,8 @@ class OdeWorld final : public World {
       const ContactRecord& rec = contacts_[i];
       const Eigen::Vector3d f1 = to_eigen(rec.feedback.f1);  // on the body of geom a
       const Eigen::Vector3d f2 = to_eigen(rec.feedback.f2);  // on the body of geom b
-      if (ContactForces* c = record_for(rec.a)) accumulate(c, rec.b->kind, f1);
-      if (ContactForces* c = record_for(rec.b)) accumulate(c, rec.a->kind, f2);
+      if (ContactForces* c = record_for(rec.a)) c->add(partner_of(rec.b->kind), f1);
+      if (ContactForces* c = record_for(rec.b)) c->add(partner_of(rec.a->kind), f2);
       if (rec.a->kind == Kind::kBall && rec.b->kind == Kind::kCharacter)
         balls_[rec.a->owner].from_character += f1;
       if (rec.b->kind == Kind::kBall && rec.a->kind == Kind::kCharacter)
