@@ -28,6 +28,7 @@ add_library(soccerbiped_core
   src/json_reader.cpp
   src/heading.cpp
   src/kinematics.cpp
+  src/leg_ik.cpp
   src/pd_servo.cpp
   src/walk_controller.cpp
   src/walk_controller_loader.cpp

@@ -12,6 +12,7 @@ add_executable(soccerbiped_unit_tests
   unit/test_curve_and_stable_pd.cpp
   unit/test_fel.cpp
   unit/test_kinematics.cpp
+  unit/test_leg_ik.cpp
   unit/test_pd_servo.cpp
   unit/test_registry.cpp)
 target_link_libraries(soccerbiped_unit_tests PRIVATE soccerbiped_test_main SoccerBiped::core

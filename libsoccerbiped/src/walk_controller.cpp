@@ -78,9 +78,12 @@ void WalkController::bind(const CharacterModel& model) {
   for (int side = 0; side < 2; ++side) {
     const char* p = side == 0 ? "l" : "r";
     hip_[side] = model.joint_index(std::string(p) + "Hip");
+    knee_[side] = model.joint_index(std::string(p) + "Knee");
     ankle_[side] = model.joint_index(std::string(p) + "Ankle");
-    if (hip_[side] < 0 || ankle_[side] < 0)
-      throw DataError(def_.source, "/", fmt::format("character '{}' needs joints {}Hip and {}Ankle", model.name, p, p));
+    if (hip_[side] < 0 || knee_[side] < 0 || ankle_[side] < 0)
+      throw DataError(def_.source, "/", fmt::format("character '{}' needs joints {}Hip, {}Knee and {}Ankle",
+                                                    model.name, p, p, p));
+    leg_[side] = leg_geometry(model, hip_[side], knee_[side], ankle_[side]);
     if (model.joints[hip_[side]].parent != model.root)
       throw DataError(def_.source, "/", fmt::format("{}Hip must connect a leg to the root body", p));
   }
@@ -213,6 +216,41 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
     }
   }
 
+  // A commanded footstep: the swing ankle follows a path to it by leg IK.
+  if (!swing_start_known_) {
+    swing_start_W_ = state.joints[ankle_[sw]].anchor_W;
+    swing_start_known_ = true;
+  }
+  footstep_target_W_.reset();
+  if (command.footstep_C) {
+    const Eigen::Vector3d stance_ankle = state.joints[ankle_[st]].anchor_W;
+    const Eigen::Vector3d target =
+        stance_ankle + q_WCsw * Eigen::Vector3d(command.footstep_C->x(), command.footstep_C->y(), 0.0);
+    footstep_target_W_ = target;
+    constexpr double kReach = 0.8;       // phase by which the ankle is over the target
+    constexpr double kClearance = 0.08;  // swing height [m]
+    constexpr double kPress = 0.04;      // then aim this far below to touch down [m]
+    constexpr double kLead = 0.12;       // the servos lag the path by about this much phase
+    const double phi_path = std::min(phi + kLead, 1.0);
+    const double u = std::clamp(phi_path / kReach, 0.0, 1.0);
+    const double s = u * u * (3.0 - 2.0 * u);  // smoothstep
+    Eigen::Vector3d ankle = swing_start_W_ + s * (target - swing_start_W_);
+    ankle.z() += phi_path < kReach ? kClearance * std::sin(M_PI * u)
+                                   : -kPress * (phi_path - kReach) / (1.0 - kReach);
+    swing_ankle_desired_W_ = ankle;
+    const Eigen::Vector3d p_HA_F = q_WCsw.conjugate() * (ankle - state.joints[hip_[sw]].anchor_W);
+    const LegIkSolution ik = solve_leg_ik(leg_[sw], p_HA_F);
+    target_[hip_[sw]] = ik.q_FT;
+    character_frame_[hip_[sw]] = true;
+    target_[knee_[sw]] = Eigen::Quaterniond(Eigen::AngleAxisd(ik.knee, Eigen::Vector3d::UnitY()));
+    character_frame_[knee_[sw]] = false;
+    strength_[hip_[sw]] = strength_[knee_[sw]] = 1.0;
+    // Keep the swing foot flat so its toes cannot stub the ground on the way.
+    target_[ankle_[sw]] = Eigen::Quaterniond::Identity();
+    character_frame_[ankle_[sw]] = true;
+    strength_[ankle_[sw]] = 1.0;
+  }
+
   // Joint servos (plus learned feed-forward, kept in the character frame in
   // left-stance form so both legs share one table).
   const bool fel_on = def_.fel.enabled;
@@ -307,7 +345,10 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
   step_time_ += dt_;
   const bool touched = gs.transition == GaitStateDef::Transition::kFootContact && phase_ > gs.min_phase &&
                        f_sw > def_.contact_force;
-  if (touched || phase_ >= 1.0) {
+  // A commanded footstep waits for its touch-down (up to 1.5 T): switching onto
+  // a foot still in the air is a fall.
+  const double timeout = command.footstep_C && gs.transition == GaitStateDef::Transition::kFootContact ? 1.5 : 1.0;
+  if (touched || phase_ >= timeout) {
     // Speed correction from the step just finished (after the start-up steps).
     if (steps_taken_ >= 2 && step_time_ > 0.0) {
       const Eigen::Vector3d forward_W = heading_rotation(heading_ref_) * Eigen::Vector3d::UnitX();
@@ -330,6 +371,8 @@ void WalkController::switch_stance(const CharacterState& state) {
   }
   if (stance_ != old) {
     last_footstep_W_ = state.joints[ankle_[static_cast<int>(stance_)]].anchor_W;
+    last_footstep_target_W_ = footstep_target_W_;
+    swing_start_W_ = state.joints[ankle_[static_cast<int>(old)]].anchor_W;  // the old stance foot lifts next
     ++steps_taken_;
   }
   if (def_.fel.enabled) fel_.flush();  // close the last bins of the finished state

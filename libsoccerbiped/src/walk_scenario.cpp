@@ -111,7 +111,8 @@ ScenarioReport run_walk_scenario(const WalkScenario& sc, const BackendRegistry& 
   int last_steps_taken = 0;
   double tracking_sum = 0.0;
   std::int64_t tracking_n = 0;
-  std::size_t next_heading = 0, next_speed = 0;
+  std::size_t next_heading = 0, next_speed = 0, next_footstep = 0;
+  bool plan_started = false;
 
   const auto wall_start = std::chrono::steady_clock::now();
   for (std::int64_t i = 0; i < n_steps; ++i) {
@@ -121,6 +122,19 @@ ScenarioReport run_walk_scenario(const WalkScenario& sc, const BackendRegistry& 
     while (next_speed < sc.speeds.size() && sc.speeds[next_speed].time <= t)
       command.speed = sc.speeds[next_speed++].speed;
 
+    if (!plan_started && !sc.footstep_plan.empty() && t >= sc.footstep_plan_start && controller.phase() < 0.05 &&
+        controller.steps_taken() > 0) {
+      plan_started = true;  // begin at the start of a step
+    }
+    if (plan_started) {
+      if (next_footstep < sc.footstep_plan.size()) {
+        const Eigen::Vector2d& f = sc.footstep_plan[next_footstep];
+        const double outward = controller.stance() == Side::kLeft ? -1.0 : 1.0;  // swing side
+        command.footstep_C = Eigen::Vector2d(f.x(), outward * f.y());
+      } else {
+        command.footstep_C.reset();
+      }
+    }
     controller.compute(state, command, tau.data());
     world->add_joint_torques(id, tau.data(), static_cast<int>(tau.size()));
     for (const Push& p : sc.pushes)
@@ -134,7 +148,9 @@ ScenarioReport run_walk_scenario(const WalkScenario& sc, const BackendRegistry& 
 
     if (controller.steps_taken() != last_steps_taken) {
       last_steps_taken = controller.steps_taken();
-      r.footsteps.push_back({world->time(), static_cast<int>(controller.stance()), controller.last_footstep_W()});
+      r.footsteps.push_back({world->time(), static_cast<int>(controller.stance()), controller.last_footstep_W(),
+                             controller.last_footstep_target_W()});
+      if (plan_started && next_footstep < sc.footstep_plan.size()) ++next_footstep;
     }
     if (i % sample_every == 0)
       r.samples.push_back({world->time(), state.p_WCom, state.v_WCom, heading_of(state.bodies[model.root].q_WB)});

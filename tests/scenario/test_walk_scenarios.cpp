@@ -68,6 +68,18 @@ TEST_CASE("heading changes of +90 and -180 degrees settle within 8 s", "[scenari
   CHECK(r.mean_speed_along(-M_PI / 2, 32.0, 40.0) > 0.7);
 }
 
+TEST_CASE("a 180 degree turn while walking runs at 1 rad/s", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  WalkScenario s = walk(backend, 25.0);
+  s.headings = {{10.0, M_PI}};
+  const ScenarioReport r = run_walk_scenario(s, backends());
+  REQUIRE_FALSE(r.fell);
+  // π rad within 10° in at most π/1.0 + 0.5 s: an average of at least ~1 rad/s.
+  CHECK(settle_time(r, 10.0, M_PI, 10.0 * M_PI / 180.0) <= M_PI / 1.0 + 0.5);
+  CHECK(r.mean_speed_along(M_PI, 17.0, 25.0) > 0.8);
+}
+
 TEST_CASE("the seed's 4-state walk goes 120 s", "[scenario]") {
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);

@@ -8,6 +8,7 @@
 /// per joint [N·m], world frame, for World::add_joint_torques. The controller
 /// owns the gait phase, stance and learned feed-forward tables.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "soccerbiped/character_model.hpp"
 #include "soccerbiped/character_state.hpp"
 #include "soccerbiped/feedback_error_learning.hpp"
+#include "soccerbiped/leg_ik.hpp"
 #include "soccerbiped/walk_controller_def.hpp"
 
 namespace soccerbiped {
@@ -25,6 +27,10 @@ namespace soccerbiped {
 struct WalkCommand {
   double speed = 0.9;     ///< forward speed [m/s]
   double heading = 0.0;   ///< direction to face and walk [rad], about world z
+  /// Where the swing ankle should land, relative to the stance ankle, in the
+  /// (swing) character frame: x forward, y left [m]. While set, the swing leg
+  /// follows a path to it by inverse kinematics instead of the balance feedback.
+  std::optional<Eigen::Vector2d> footstep_C;
 };
 
 class WalkController {
@@ -49,6 +55,12 @@ class WalkController {
   double heading_reference() const { return heading_ref_; }
   /// The desired velocity the feedback currently uses [m/s], heading frame.
   double desired_velocity() const { return v_des_; }
+  /// The swing ankle target of the current step when a footstep is commanded [m], W.
+  const std::optional<Eigen::Vector3d>& footstep_target_W() const { return footstep_target_W_; }
+  /// Where the footstep path wants the swing ankle this tick [m], W (when a footstep is commanded).
+  const Eigen::Vector3d& swing_ankle_desired_W() const { return swing_ankle_desired_W_; }
+  /// The target the step that just ended aimed at (set at touch-down), if any.
+  const std::optional<Eigen::Vector3d>& last_footstep_target_W() const { return last_footstep_target_W_; }
   /// Where the last touch-down put the new stance ankle [m], W.
   const Eigen::Vector3d& last_footstep_W() const { return last_footstep_W_; }
   const WalkControllerDef& def() const { return def_; }
@@ -76,7 +88,8 @@ class WalkController {
 
   // Resolved per state and stance: joint index of each trajectory (-1: root).
   std::vector<std::array<std::vector<int>, 2>> joint_of_;
-  std::array<int, 2> hip_{-1, -1}, ankle_{-1, -1}, foot_{-1, -1};  // by side
+  std::array<int, 2> hip_{-1, -1}, knee_{-1, -1}, ankle_{-1, -1};  // by side
+  std::array<LegGeometry, 2> leg_;
   std::vector<int> root_children_;      // joints whose parent is the root
   std::vector<Eigen::Vector3d> pivot_inertia_C_;  // per joint: child inertia about the pivot, child axes
   std::vector<bool> character_frame_;   // per joint, this tick
@@ -98,6 +111,10 @@ class WalkController {
   double step_time_ = 0.0;
   Eigen::Vector3d step_start_com_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d last_footstep_W_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d swing_start_W_ = Eigen::Vector3d::Zero();  // swing ankle at lift-off
+  bool swing_start_known_ = false;
+  Eigen::Vector3d swing_ankle_desired_W_ = Eigen::Vector3d::Zero();
+  std::optional<Eigen::Vector3d> footstep_target_W_, last_footstep_target_W_;
 };
 
 }  // namespace soccerbiped

@@ -85,8 +85,8 @@ struct SteeringDef {
   std::vector<SpeedPoint> schedule;      ///< sorted by speed; interpolated
   double speed_gain = 0.5;               ///< v_des correction per step per (m/s) of speed error
   double speed_correction_limit = 0.5;   ///< |correction| bound [m/s]
-  double heading_rate = 0.6;             ///< max turn rate of the heading reference [rad/s]
-  double swing_frame_lead = 0.25;        ///< swing targets lead the pelvis heading by ≤ this [rad]
+  double heading_rate = 1.0;             ///< max turn rate of the heading reference [rad/s]
+  double swing_frame_lead = 0.4;         ///< swing targets lead the pelvis heading by ≤ this [rad]
 };
 
 struct FelDef {

@@ -45,6 +45,12 @@ struct WalkScenario {
   std::vector<HeadingEvent> headings;
   std::vector<SpeedEvent> speeds;
   std::vector<Push> pushes;
+  /// Requested footsteps, one per step, taken in order by the steps that start
+  /// after `footstep_plan_start` [s]: x forward of the stance ankle, y its
+  /// lateral distance toward the swing side (so a plan reads the same for
+  /// either foot) [m], in the character frame.
+  std::vector<Eigen::Vector2d> footstep_plan;
+  double footstep_plan_start = 5.0;
   /// Velocity every body starts with [m/s], W: forward and toward the first
   /// stance foot, so the first step starts like a step in progress.
   Eigen::Vector3d initial_velocity_W{0.4, 0.25, 0.0};
@@ -73,6 +79,7 @@ struct Footstep {
   double time = 0.0;
   int side = 0;               ///< 0 left, 1 right: the new stance foot
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< its ankle [m]
+  std::optional<Eigen::Vector3d> target_W;        ///< the requested landing point, if one was
 };
 
 struct ScenarioReport {
