@@ -153,3 +153,46 @@ TEST_CASE("a large torque does not push the knee past its limits") {
     else CHECK(highest > joint.upper[0] - 0.01);
   }
 }
+
+TEST_CASE("large torques do not push the waist, neck or hips past their limits") {
+  // Exact on backends that say so (World::exact_ball_joint_limits), approximate otherwise.
+  // Shoulders are left out: their swing-2 limit (1.5 rad) sits next to the
+  // Euler decomposition's singularity at π/2.
+  const std::string backend = GENERATE(from_range(backend_names()));
+  const CharacterModel& model = default_character();
+  for (const char* name : {"pelvis_torso", "torso_head", "lHip", "rHip"}) {
+    const int j = model.joint_index(name);
+    const JointDef& joint = model.joints[j];
+    for (int k = 0; k < 3; ++k) {
+      for (const double sign : {-1.0, 1.0}) {
+        INFO("backend " << backend << ", " << name << " axis " << k << ", torque sign " << sign);
+        auto world = backends().create(backend, space_config());
+        const CharacterId id = world->add_character(model, model.zero_pose());
+        std::vector<Eigen::Vector3d> tau(model.joints.size(), Eigen::Vector3d::Zero());
+        CharacterState s;
+        world->read_character_state(id, &s);
+        double lowest = 1e9, highest = -1e9;
+        for (int i = 0; i < 1000; ++i) {  // 0.5 s of 150 N·m
+          tau[j] = s.bodies[joint.parent].q_WB * (sign * 150.0 * joint.axes[k]);
+          world->add_joint_torques(id, tau.data(), static_cast<int>(tau.size()));
+          world->step(kDt);
+          world->read_character_state(id, &s);
+          const double angle = joint_angles(joint, s.joints[j].q_PC)[k];
+          lowest = std::min(lowest, angle);
+          highest = std::max(highest, angle);
+        }
+        if (world->exact_ball_joint_limits()) {
+          CHECK(lowest >= joint.lower[k] - 0.05);
+          CHECK(highest <= joint.upper[k] + 0.05);
+        } else {
+          // Approximate limits (documented by the backend): the stop engages
+          // (the joint does not spin on under 0.5 s of 150 N·m) near the bound.
+          CHECK(lowest >= joint.lower[k] - 0.9);
+          CHECK(highest <= joint.upper[k] + 0.9);
+        }
+        // It did push against a stop: the joint moved well away from zero.
+        CHECK(std::max(std::abs(lowest), std::abs(highest)) > 0.2);
+      }
+    }
+  }
+}

@@ -123,6 +123,34 @@ TEST_CASE("the explicit PD warns about the seed's gains on the feet", "[scenario
             .empty());
 }
 
+namespace {
+
+// Survives a 0.2 s torso push of `force` N at `angle` (heading frame = world
+// here: the walk heads along +x) started at 4 evenly spaced phases of a stride.
+void check_push_survival(const std::string& backend, double force, double angle) {
+  const double stride = 0.906;  // two steps of this walk [s]
+  for (int k = 0; k < 4; ++k) {
+    const double start = 10.0 + k * stride / 4.0;
+    INFO("backend " << backend << ", " << force << " N at " << angle * 180.0 / M_PI << " deg, phase " << k << "/4");
+    WalkScenario s = walk(backend, start + 5.0);
+    s.pushes = {{start, 0.2, force * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0)}};
+    const ScenarioReport r = run_walk_scenario(s, backends());
+    CHECK_FALSE(r.fell);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("pushes of 350 N at 45 degrees: no fall within 5 s", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  for (const double deg : {45.0, 135.0, -45.0, -135.0}) check_push_survival(backend, 350.0, deg * M_PI / 180.0);
+}
+
+TEST_CASE("pushes of 300 N forward, backward, left and right: no fall within 5 s", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  for (const double deg : {0.0, 180.0, 90.0, -90.0}) check_push_survival(backend, 300.0, deg * M_PI / 180.0);
+}
+
 TEST_CASE("a walk run is deterministic", "[scenario]") {
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);

@@ -16,6 +16,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <BulletDynamics/Featherstone/btMultiBodySphericalJointLimit.h>
 #include <fmt/format.h>
 
 #include "soccerbiped/data_error.hpp"
@@ -118,6 +119,7 @@ class BulletWorld final : public World {
   ~BulletWorld() override {
     // Remove in reverse dependency order; owned objects then free themselves.
     for (auto& c : limits_) world_->removeMultiBodyConstraint(c.get());
+    for (auto& c : ball_limits_) world_->removeMultiBodyConstraint(c.get());
     for (auto& ch : characters_) {
       for (auto& col : ch->colliders) world_->removeCollisionObject(col.get());
       world_->removeMultiBody(ch->mb.get());
@@ -208,10 +210,26 @@ class BulletWorld final : public World {
     }
     world_->addMultiBody(mb);
 
-    // Limits (hinges and both revolutes of a universal).
+    // Limits. Ball joints: Bullet 3.24's spherical limit is symmetric about
+    // each link axis, so each axis gets the tighter of the model's two bounds
+    // (never more range than the model allows). Hinges and universals: exact.
     for (std::size_t ji = 0; ji < model.joints.size(); ++ji) {
       const JointDef& j = model.joints[ji];
-      if (j.type == JointType::kBall) continue;
+      if (j.type == JointType::kBall) {
+        double range[3] = {0.0, 0.0, 0.0};  // about the link's x, y, z
+        for (int k = 0; k < 3; ++k) {
+          int axis = 0;
+          j.axes[k].cwiseAbs().maxCoeff(&axis);
+          // Swing: the tighter bound. Twist (k = 2): the mean of the two, so the
+          // hips keep enough yaw to turn the body (the model's hip twist is [−0.25, 1]).
+          range[axis] = std::max(0.0, k == 2 ? 0.5 * (j.upper[k] - j.lower[k]) : std::min(-j.lower[k], j.upper[k]));
+        }
+        auto c = std::make_unique<btMultiBodySphericalJointLimit>(mb, ch->joint_links[ji].first, range[0],
+                                                                  range[1], range[2], 1e4);
+        world_->addMultiBodyConstraint(c.get());
+        ball_limits_.push_back(std::move(c));
+        continue;
+      }
       const auto [l0, l1] = ch->joint_links[ji];
       add_limit(mb, l0, j.lower[0], j.upper[0]);
       if (l1 >= 0) add_limit(mb, l1, j.lower[1], j.upper[1]);
@@ -372,6 +390,7 @@ class BulletWorld final : public World {
     return s;
   }
 
+  bool exact_ball_joint_limits() const override { return false; }
   int character_count() const override { return static_cast<int>(characters_.size()); }
   const CharacterModel& character_model(CharacterId id) const override {
     return characters_.at(id.index)->model;
@@ -492,6 +511,7 @@ class BulletWorld final : public World {
   std::unique_ptr<btCollisionObject> ground_;
   std::vector<std::unique_ptr<Character>> characters_;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits_;
+  std::vector<std::unique_ptr<btMultiBodySphericalJointLimit>> ball_limits_;
   std::vector<std::unique_ptr<Ball>> balls_;
   std::vector<std::unique_ptr<btCollisionShape>> box_shapes_;
   std::vector<std::unique_ptr<btCollisionObject>> boxes_;

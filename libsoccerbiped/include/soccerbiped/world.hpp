@@ -63,6 +63,11 @@ class World {
   virtual void read_character_state(CharacterId id, CharacterState* out) const = 0;
   virtual BallState ball_state(BallId id) const = 0;
 
+  /// Whether ball-joint limits bound exactly the Euler angles of JointDef
+  /// (true), or only approximately (an engine without such limits; see the
+  /// backend's header for what it does instead).
+  virtual bool exact_ball_joint_limits() const { return true; }
+
   virtual int character_count() const = 0;
   virtual const CharacterModel& character_model(CharacterId id) const = 0;
   /// Simulated time [s] and steps taken since creation.

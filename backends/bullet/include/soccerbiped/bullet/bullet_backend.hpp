@@ -5,8 +5,12 @@
 /// link), balls are rigid bodies, Bullet in double precision. Exactly one
 /// fixed step per World::step. Friction is a box (per direction), as in ODE.
 ///
-/// Known gap: ball-joint limits are not enforced (Bullet 3.24 offers only
-/// symmetric spherical limits); hinge and universal limits are.
+/// Joint limits: hinges and universals exactly. Ball joints only approximately
+/// (exact_ball_joint_limits() is false): Bullet 3.24's spherical limit is
+/// symmetric and uses its own angle decomposition, so each swing axis gets the
+/// tighter of the model's two bounds and the twist the mean half-range; under a
+/// sustained large torque a joint can pass the model's bound by ~0.2–0.8 rad.
+/// Without these limits the walk's push robustness drops to half (measured).
 
 #include <memory>
 
