@@ -73,6 +73,7 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
     --controller ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_walk.json)
   sb_cli_test("walk: unwritable report" ${_w} 2 "--report: /no/such/dir/r.json: cannot open file for writing"
     --report /no/such/dir/r.json --duration 0.1)
+  sb_cli_test("walk: malformed sideways command" ${_w} 2 "--sideways-at: 3: expected 2 comma-separated numbers" --sideways-at 3)
   sb_cli_test("walk: a short walk succeeds" ${_w} 0 "success" --duration 1)
 endif()
 add_subdirectory(benchmarks)

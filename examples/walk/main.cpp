@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   app.add_option("--heading", heading, "heading to walk [rad], about z")->capture_default_str();
   app.add_option("--turn", turns, "T,RAD: from time T walk with heading RAD; repeatable");
   app.add_option("--speed-at", speeds, "T,V: from time T walk at V m/s; repeatable");
+  std::vector<std::string> laterals;
+  app.add_option("--sideways-at", laterals, "T,V: from time T step sideways at V m/s (+ left); repeatable");
   std::string fel;
   double gain_scale = 1.0;
   std::string fel_load, fel_save;
@@ -40,6 +42,10 @@ int main(int argc, char** argv) {
     for (const std::string& t : turns) {
       const auto v = parse_number_list(t, 2, "--turn");
       s.headings.push_back({v[0], v[1]});
+    }
+    for (const std::string& t : laterals) {
+      const auto v = parse_number_list(t, 2, "--sideways-at");
+      s.lateral_speeds.push_back({v[0], v[1]});
     }
     for (const std::string& t : speeds) {
       const auto v = parse_number_list(t, 2, "--speed-at");

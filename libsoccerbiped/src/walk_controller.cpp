@@ -198,7 +198,9 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
       const BalanceFeedbackDef& f = c.feedback;
       if (f.plane != BalanceFeedbackDef::Plane::kNone) {
         const int axis = f.plane == BalanceFeedbackDef::Plane::kSagittal ? 0 : 1;
-        const double v_ref = f.relative_to_desired_velocity && axis == 0 ? v_des_ : 0.0;
+        const double v_ref = !f.relative_to_desired_velocity ? 0.0
+                             : axis == 0                     ? v_des_
+                                                             : command.lateral_speed + lateral_correction_;
         angle += f.cd * std::clamp(d_C[axis], -f.d_limit, f.d_limit) +
                  f.cv * std::clamp(v_C[axis] - v_ref, -f.v_limit, f.v_limit);
       }
@@ -355,6 +357,15 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
       const double measured = (state.p_WCom - step_start_com_W_).dot(forward_W) / step_time_;
       speed_correction_ = std::clamp(speed_correction_ + def_.steering.speed_gain * (command.speed - measured),
                                      -def_.steering.speed_correction_limit, def_.steering.speed_correction_limit);
+      // Sideways: the same per-step correction. Left and right steps move the
+      // COM oppositely, so judge the pair: average this step with the last.
+      const Eigen::Vector3d left_W = heading_rotation(heading_ref_) * Eigen::Vector3d::UnitY();
+      const double lateral = (state.p_WCom - step_start_com_W_).dot(left_W) / step_time_;
+      const double pair = 0.5 * (lateral + last_step_lateral_);
+      last_step_lateral_ = lateral;
+      if (command.lateral_speed != 0.0 || lateral_correction_ != 0.0)
+        lateral_correction_ = std::clamp(lateral_correction_ + def_.steering.speed_gain * (command.lateral_speed - pair),
+                                         -def_.steering.speed_correction_limit, def_.steering.speed_correction_limit);
     }
     switch_stance(state);
   }

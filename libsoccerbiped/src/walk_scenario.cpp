@@ -111,7 +111,7 @@ ScenarioReport run_walk_scenario(const WalkScenario& sc, const BackendRegistry& 
   int last_steps_taken = 0;
   double tracking_sum = 0.0;
   std::int64_t tracking_n = 0;
-  std::size_t next_heading = 0, next_speed = 0, next_footstep = 0;
+  std::size_t next_heading = 0, next_speed = 0, next_footstep = 0, next_lateral = 0;
   bool plan_started = false;
 
   const auto wall_start = std::chrono::steady_clock::now();
@@ -121,6 +121,8 @@ ScenarioReport run_walk_scenario(const WalkScenario& sc, const BackendRegistry& 
       command.heading = sc.headings[next_heading++].heading;
     while (next_speed < sc.speeds.size() && sc.speeds[next_speed].time <= t)
       command.speed = sc.speeds[next_speed++].speed;
+    while (next_lateral < sc.lateral_speeds.size() && sc.lateral_speeds[next_lateral].time <= t)
+      command.lateral_speed = sc.lateral_speeds[next_lateral++].lateral_speed;
 
     if (!plan_started && !sc.footstep_plan.empty() && t >= sc.footstep_plan_start && controller.phase() < 0.05 &&
         controller.steps_taken() > 0) {

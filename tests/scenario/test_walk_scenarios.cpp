@@ -1,6 +1,7 @@
 // Scenario tests: the real walk controller on every backend, for tens of
 // seconds of simulated time, asserting the outcomes (never wall time).
 
+#include <algorithm>
 #include <cmath>
 
 #include <catch2/catch.hpp>
@@ -78,6 +79,37 @@ TEST_CASE("a 180 degree turn while walking runs at 1 rad/s", "[scenario]") {
   // π rad within 10° in at most π/1.0 + 0.5 s: an average of at least ~1 rad/s.
   CHECK(settle_time(r, 10.0, M_PI, 10.0 * M_PI / 180.0) <= M_PI / 1.0 + 0.5);
   CHECK(r.mean_speed_along(M_PI, 17.0, 25.0) > 0.8);
+}
+
+TEST_CASE("side steps of 0.2 m left and right: sideways at 0.58 m/s with no forward speed", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  const double lateral = GENERATE(0.58, -0.58);
+  INFO("backend " << backend << ", sideways " << lateral);
+  WalkScenario s = walk(backend, 25.0);
+  s.speed = 0.0;
+  s.lateral_speeds = {{8.0, lateral}};
+  const ScenarioReport r = run_walk_scenario(s, backends());
+  REQUIRE_FALSE(r.fell);
+  CHECK(r.mean_speed_along(M_PI / 2, 15.0, 25.0) == Approx(lateral).epsilon(0.15));
+  CHECK(std::abs(r.mean_speed_along(0.0, 15.0, 25.0)) < 0.05);
+  // Each step moves the body sideways by about 0.2 m (speed × step time).
+  int steps = 0;
+  for (const Footstep& f : r.footsteps) steps += f.time >= 15.0 ? 1 : 0;
+  CHECK(std::abs(lateral) * 10.0 / steps == Approx(0.2).epsilon(0.25));
+}
+
+TEST_CASE("a 180 degree turn on the spot", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  WalkScenario s = walk(backend, 25.0);
+  s.speed = 0.0;
+  s.headings = {{12.0, M_PI}};
+  const ScenarioReport r = run_walk_scenario(s, backends());
+  REQUIRE_FALSE(r.fell);
+  CHECK(settle_time(r, 12.0, M_PI, 10.0 * M_PI / 180.0) <= 4.0);
+  const WalkSample& before = *std::find_if(r.samples.begin(), r.samples.end(),
+                                           [](const WalkSample& w) { return w.time >= 12.0; });
+  CHECK((r.samples.back().p_WCom - before.p_WCom).head<2>().norm() < 0.5);  // on the spot
 }
 
 TEST_CASE("the seed's 4-state walk goes 120 s", "[scenario]") {

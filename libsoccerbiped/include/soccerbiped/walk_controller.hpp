@@ -27,6 +27,9 @@ namespace soccerbiped {
 struct WalkCommand {
   double speed = 0.9;     ///< forward speed [m/s]
   double heading = 0.0;   ///< direction to face and walk [rad], about world z
+  /// Sideways velocity to walk with [m/s], character frame, + = left: the
+  /// coronal balance feedback then regulates v_y − lateral_speed.
+  double lateral_speed = 0.0;
   /// Where the swing ankle should land, relative to the stance ankle, in the
   /// (swing) character frame: x forward, y left [m]. While set, the swing leg
   /// follows a path to it by inverse kinematics instead of the balance feedback.
@@ -108,6 +111,8 @@ class WalkController {
   bool heading_initialised_ = false;
   double v_des_ = 0.0;
   double speed_correction_ = 0.0;
+  double lateral_correction_ = 0.0;
+  double last_step_lateral_ = 0.0;
   double step_time_ = 0.0;
   Eigen::Vector3d step_start_com_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d last_footstep_W_ = Eigen::Vector3d::Zero();

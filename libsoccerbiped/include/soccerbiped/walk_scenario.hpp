@@ -30,6 +30,7 @@ struct Push {
 /// From `time` [s] on, walk with this heading [rad] / speed [m/s].
 struct HeadingEvent { double time = 0.0; double heading = 0.0; };
 struct SpeedEvent { double time = 0.0; double speed = 0.0; };
+struct LateralEvent { double time = 0.0; double lateral_speed = 0.0; };
 
 struct WalkScenario {
   std::string name = "walk";
@@ -44,6 +45,7 @@ struct WalkScenario {
   std::optional<double> speed;  ///< overrides the controller's default speed
   std::vector<HeadingEvent> headings;
   std::vector<SpeedEvent> speeds;
+  std::vector<LateralEvent> lateral_speeds;
   std::vector<Push> pushes;
   /// Requested footsteps, one per step, taken in order by the steps that start
   /// after `footstep_plan_start` [s]: x forward of the stance ankle, y its
