@@ -14,7 +14,8 @@ add_executable(soccerbiped_unit_tests
   unit/test_kinematics.cpp
   unit/test_leg_ik.cpp
   unit/test_pd_servo.cpp
-  unit/test_registry.cpp)
+  unit/test_registry.cpp
+  unit/test_run_plot.cpp)
 target_link_libraries(soccerbiped_unit_tests PRIVATE soccerbiped_test_main SoccerBiped::core
   nlohmann_json::nlohmann_json)
 target_compile_definitions(soccerbiped_unit_tests PRIVATE
@@ -74,6 +75,8 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
   sb_cli_test("walk: unwritable report" ${_w} 2 "--report: /no/such/dir/r.json: cannot open file for writing"
     --report /no/such/dir/r.json --duration 0.1)
   sb_cli_test("walk: malformed sideways command" ${_w} 2 "--sideways-at: 3: expected 2 comma-separated numbers" --sideways-at 3)
+  sb_cli_test("walk: unwritable svg" ${_w} 2 "--svg: /no/such/dir/p.svg: cannot open file for writing"
+    --svg /no/such/dir/p.svg --duration 0.1)
   sb_cli_test("walk: a short walk succeeds" ${_w} 0 "success" --duration 1)
 endif()
 add_subdirectory(benchmarks)

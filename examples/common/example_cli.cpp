@@ -9,6 +9,7 @@
 #include "soccerbiped/character_loader.hpp"
 #include "soccerbiped/cli_values.hpp"
 #include "soccerbiped/data_error.hpp"
+#include "soccerbiped/run_plot.hpp"
 #include "soccerbiped/walk_controller_loader.hpp"
 #include "soccerbiped_builtin_backends.hpp"
 
@@ -26,6 +27,7 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--controller", o.controller_file, "controller file (default: the built-in walk)");
   app.add_option("--report", o.report, "write the JSON report to FILE, or - for standard output");
   app.add_option("--trace", o.trace, "write a CSV trace (200 Hz) to FILE");
+  app.add_option("--svg", o.svg, "write a top-down SVG plot of the run to FILE");
 }
 
 void apply_common_options(const CommonOptions& o, WalkScenario* s) {
@@ -51,6 +53,10 @@ void apply_common_options(const CommonOptions& o, WalkScenario* s) {
   const CharacterModel& model = s->character.bodies.empty() ? default_character() : s->character;
   if (!o.controller_file.empty()) s->controller = load_walk_controller_file(o.controller_file, model);
   s->trace_path = o.trace;
+  if (!o.svg.empty()) {
+    std::ofstream probe(o.svg, std::ios::app);
+    if (!probe) throw DataError("--svg", o.svg, "cannot open file for writing");
+  }
   if (!o.report.empty() && o.report != "-") {
     std::ofstream probe(o.report, std::ios::app);
     if (!probe) throw DataError("--report", o.report, "cannot open file for writing");
@@ -59,6 +65,7 @@ void apply_common_options(const CommonOptions& o, WalkScenario* s) {
 
 int finish(const CommonOptions& o, const ScenarioReport& r) {
   for (const std::string& w : r.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  if (!o.svg.empty()) write_run_plot(r, o.svg);
   const std::string json = report_to_json(r);
   if (o.report == "-") {
     std::printf("%s\n", json.c_str());

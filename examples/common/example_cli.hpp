@@ -21,6 +21,7 @@ struct CommonOptions {
   std::string character_file, controller_file;
   std::string report;               // FILE or "-"
   std::string trace;
+  std::string svg;                  // top-down plot FILE.svg
 };
 
 /// Adds the shared options to `app`.
