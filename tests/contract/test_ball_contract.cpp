@@ -102,3 +102,32 @@ TEST_CASE("a ball launched diagonally keeps its heading") {
   CHECK(std::abs(heading_change) < M_PI / 180.0);
   CHECK(r.rest.head<2>().norm() > 5.0);
 }
+
+TEST_CASE("a ball rolled into a static box bounces back, and the contact is reported") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  auto world = backends().create(backend);
+  StaticBox wall;
+  wall.center_W = Eigen::Vector3d(2.0, 0.0, 0.5);
+  wall.half_extents = Eigen::Vector3d(0.1, 1.0, 0.5);
+  world->add_static_box(wall);
+  BallParams params;
+  BallState s0;
+  s0.p_WBl = Eigen::Vector3d(0, 0, params.radius);
+  s0.v_WBl = Eigen::Vector3d(3.0, 0, 0);
+  s0.w_WBl = rolling_angular_velocity(s0.v_WBl, params.radius);
+  const BallId ball = world->add_ball(params, s0);
+  bool touched = false;
+  double max_x = 0.0;
+  for (int i = 0; i < 4000; ++i) {  // 2 s
+    world->step(kDt);
+    const BallState s = world->ball_state(ball);
+    touched |= s.contact.touches_other && s.contact.from_other_W.x() < 0;
+    max_x = std::max(max_x, s.p_WBl.x());
+  }
+  const BallState end = world->ball_state(ball);
+  CHECK(touched);
+  CHECK(max_x < 1.9 - params.radius + 0.01);  // it never entered the wall
+  CHECK(end.p_WBl.x() < 1.5);                 // and came back
+  CHECK(end.v_WBl.x() < 0.0);
+}
