@@ -9,3 +9,9 @@ target_link_libraries(soccerbiped_example_common PUBLIC soccerbiped_builtin_back
 add_executable(soccerbiped-walk walk/main.cpp)
 target_link_libraries(soccerbiped-walk PRIVATE soccerbiped_example_common)
 install(TARGETS soccerbiped-walk RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+foreach(_skill dribble kick)
+  add_executable(soccerbiped-${_skill} ${_skill}/main.cpp)
+  target_link_libraries(soccerbiped-${_skill} PRIVATE soccerbiped_example_common)
+  install(TARGETS soccerbiped-${_skill} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endforeach()

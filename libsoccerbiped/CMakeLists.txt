@@ -13,10 +13,14 @@ endfunction()
 sb_embed(characters/biped90.json kBiped90Json)
 sb_embed(controllers/walk.json kWalkJson)
 sb_embed(controllers/walk4.json kWalk4StateJson)
+sb_embed(controllers/dribble.json kDribbleJson)
+sb_embed(controllers/kick.json kKickJson)
 
 add_library(soccerbiped_core
   src/backend_registry.cpp
   src/ball.cpp
+  src/ball_approach.cpp
+  src/ball_prediction.cpp
   src/character_loader.cpp
   src/character_model.cpp
   src/character_state.cpp
@@ -24,13 +28,19 @@ add_library(soccerbiped_core
   src/curve.cpp
   src/data_error.cpp
   src/fall_detector.cpp
+  src/goal.cpp
   src/feedback_error_learning.cpp
   src/json_reader.cpp
+  src/kick_step.cpp
   src/heading.cpp
   src/kinematics.cpp
   src/leg_ik.cpp
   src/pd_servo.cpp
   src/run_plot.cpp
+  src/scenario_run.cpp
+  src/soccer_controller_loader.cpp
+  src/soccer_task.cpp
+  src/strike_aim.cpp
   src/walk_controller.cpp
   src/walk_controller_loader.cpp
   src/walk_scenario.cpp

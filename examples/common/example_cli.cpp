@@ -1,5 +1,7 @@
 #include "example_cli.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -10,6 +12,7 @@
 #include "soccerbiped/cli_values.hpp"
 #include "soccerbiped/data_error.hpp"
 #include "soccerbiped/run_plot.hpp"
+#include "soccerbiped/soccer_controller_loader.hpp"
 #include "soccerbiped/walk_controller_loader.hpp"
 #include "soccerbiped_builtin_backends.hpp"
 
@@ -24,7 +27,7 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--push", o.pushes, "T,FX,FY,FZ,DUR: force on the torso [N], world frame, from T for DUR [s]; repeatable");
   app.add_option("--contact", o.contact, "foot-ground contact: engine|penalty")->capture_default_str();
   app.add_option("--character", o.character_file, "character file (default: the built-in biped90)");
-  app.add_option("--controller", o.controller_file, "controller file (default: the built-in walk)");
+  app.add_option("--controller", o.controller_file, "controller file (walk: the walk; dribble, kick: the skill; default built in)");
   app.add_option("--report", o.report, "write the JSON report to FILE, or - for standard output");
   app.add_option("--trace", o.trace, "write a CSV trace (200 Hz) to FILE");
   app.add_option("--svg", o.svg, "write a top-down SVG plot of the run to FILE");
@@ -51,7 +54,8 @@ void apply_common_options(const CommonOptions& o, WalkScenario* s) {
     throw DataError("--contact", o.contact, "unknown contact model (expected engine or penalty)");
   if (!o.character_file.empty()) s->character = load_character_file(o.character_file);
   const CharacterModel& model = s->character.bodies.empty() ? default_character() : s->character;
-  if (!o.controller_file.empty()) s->controller = load_walk_controller_file(o.controller_file, model);
+  if (!o.controller_file.empty() && s->skill == ScenarioSkill::kWalk)
+    s->controller = load_walk_controller_file(o.controller_file, model);
   s->trace_path = o.trace;
   if (!o.svg.empty()) {
     std::ofstream probe(o.svg, std::ios::app);
@@ -61,6 +65,60 @@ void apply_common_options(const CommonOptions& o, WalkScenario* s) {
     std::ofstream probe(o.report, std::ios::app);
     if (!probe) throw DataError("--report", o.report, "cannot open file for writing");
   }
+}
+
+void add_soccer_options(CLI::App& app, SoccerOptions& o, bool kick) {
+  app.add_option("--ball", o.ball, "X,Y[,VX,VY]: ball released at X,Y [m], rolling at VX,VY [m/s], world frame");
+  app.add_option("--goal", o.goal, "X,Y: centre of the goal mouth [m]; the mouth faces the ball");
+  app.add_option("--goal-width", o.goal_width, "goal mouth width [m]")->capture_default_str();
+  app.add_option("--walk-controller", o.walk_controller, "walk controller file (default: the built-in walk)");
+  if (kick) {
+    app.add_option("--target", o.target, "X,Y: kick toward this point on an open field (no goal) [m]");
+    app.add_option("--distance", o.distance, "commanded kick distance [m] (with --target)");
+  }
+}
+
+void apply_soccer_options(const CommonOptions& c, const SoccerOptions& o, ScenarioSkill skill, WalkScenario* s) {
+  const bool kick = skill == ScenarioSkill::kKick;
+  s->skill = skill;
+  s->name = kick ? "kick" : "dribble";
+  BallRelease ball;
+  ball.p_W = kick ? Eigen::Vector2d(3.0, 0.0) : Eigen::Vector2d(1.5, 0.0);
+  if (!o.ball.empty()) {
+    const auto fields = static_cast<std::size_t>(std::count(o.ball.begin(), o.ball.end(), ',') + 1);
+    if (fields != 2 && fields != 4)
+      throw DataError("--ball", o.ball, fmt::format("expected X,Y or X,Y,VX,VY, got {} numbers", fields));
+    const std::vector<double> v = parse_number_list(o.ball, fields, "--ball");
+    ball.p_W = {v[0], v[1]};
+    if (v.size() == 4) ball.v_W = {v[2], v[3]};
+  }
+  s->ball = ball;
+  const bool open_field = kick && !o.target.empty();
+  if (open_field) {
+    if (!o.goal.empty()) throw DataError("--target", o.target, "give either --goal or --target, not both");
+    const std::vector<double> v = parse_number_list(o.target, 2, "--target");
+    s->kick_target_W = Eigen::Vector2d(v[0], v[1]);
+    if ((*s->kick_target_W - ball.p_W).norm() < 0.5)
+      throw DataError("--target", o.target, "the target is on the ball; put it at least 0.5 m away");
+  } else {
+    GoalDef goal;
+    goal.center_W = ball.p_W + Eigen::Vector2d(kick ? 11.0 : 20.0, 0.0);
+    if (!o.goal.empty()) {
+      const std::vector<double> v = parse_number_list(o.goal, 2, "--goal");
+      goal.center_W = {v[0], v[1]};
+    }
+    if (!(o.goal_width > 0) || !std::isfinite(o.goal_width))
+      throw DataError("--goal-width", "", fmt::format("must be > 0, got {}", o.goal_width));
+    goal.width = o.goal_width;
+    s->goal = goal;
+  }
+  if (o.distance != 0.0) {
+    if (!open_field) throw DataError("--distance", "", "needs --target (distance control is for an open field)");
+    s->kick_distance = o.distance;
+  }
+  const CharacterModel& model = s->character.bodies.empty() ? default_character() : s->character;
+  if (!o.walk_controller.empty()) s->controller = load_walk_controller_file(o.walk_controller, model);
+  if (!c.controller_file.empty()) s->soccer = load_soccer_controller_file(c.controller_file);
 }
 
 int finish(const CommonOptions& o, const ScenarioReport& r) {
@@ -77,6 +135,17 @@ int finish(const CommonOptions& o, const ScenarioReport& r) {
                r.scenario.c_str(), r.backend.c_str(), r.sim_time, r.wall_time, r.real_time_factor, r.steps_taken,
                r.distance, r.mean_speed, r.success ? "success" : "failure",
                r.fell ? fmt::format(" (fell at {:.2f} s: {})", *r.fall_time, r.fall_reason).c_str() : "");
+  if (r.ball)
+    std::fprintf(stderr, "ball: %d touches, first at %s, max %.2f m from the COM after it, %.2f m/s after it, max speed %.2f m/s\n",
+                 r.ball->touches, r.ball->first_touch_time ? fmt::format("{:.2f} s", *r.ball->first_touch_time).c_str() : "-",
+                 r.ball->max_distance_from_com, r.ball->mean_speed_after_first_touch, r.ball->max_speed);
+  if (r.kick)
+    std::fprintf(stderr, "kick: %s foot at %.2f s, foot %.2f m/s, ball %.2f m/s, direction %.3f rad, rest distance %s\n",
+                 r.kick->leg.c_str(), r.kick->time, r.kick->foot_speed, r.kick->ball_speed, r.kick->launch_direction,
+                 r.kick->rest_distance ? fmt::format("{:.2f} m", *r.kick->rest_distance).c_str() : "-");
+  if (r.goal)
+    std::fprintf(stderr, "goal: %s%s\n", r.goal->scored ? fmt::format("scored at {:.2f} s", *r.goal->time).c_str() : "not scored",
+                 r.goal->lateral_miss ? fmt::format(", crossed the line {:+.2f} m from the centre", *r.goal->lateral_miss).c_str() : "");
   return r.success ? 0 : 1;
 }
 

@@ -24,11 +24,29 @@ struct CommonOptions {
   std::string svg;                  // top-down plot FILE.svg
 };
 
+/// The soccer programs' options (dribble, kick).
+struct SoccerOptions {
+  std::string ball;        // "X,Y[,VX,VY]"
+  std::string goal;        // "X,Y"
+  double goal_width = 7.32;
+  std::string target;      // "X,Y": kick on an open field
+  double distance = 0.0;   // commanded kick distance [m], 0: none
+  std::string walk_controller;
+};
+
 /// Adds the shared options to `app`.
 void add_common_options(CLI::App& app, CommonOptions& o);
 
 /// Fills the scenario fields the shared options define; throws DataError for bad values.
 void apply_common_options(const CommonOptions& o, WalkScenario* scenario);
+
+/// Adds the soccer options; `kick` adds --target and --distance.
+void add_soccer_options(CLI::App& app, SoccerOptions& o, bool kick);
+
+/// Fills the soccer part of the scenario: skill, ball, goal (defaults from
+/// DESIGN.md and the issue: dribble ball 1.5 m ahead, goal 20 m beyond it;
+/// kick ball 3 m ahead, goal 11 m beyond it), skill file from --controller.
+void apply_soccer_options(const CommonOptions& c, const SoccerOptions& o, ScenarioSkill skill, WalkScenario* s);
 
 /// Writes the report (to stdout for "-", else to the file) and a human summary
 /// on stderr; returns the exit status (0 success, 1 failure).

@@ -176,7 +176,8 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
 
   // Speed: schedule feed-forward plus the per-step correction.
   v_des_ = schedule_v_des(command.speed) + speed_correction_;
-  const double duration = gs.duration * schedule_duration_scale(command.speed);
+  const double duration = gs.duration * schedule_duration_scale(command.speed) *
+                          (command.swing ? std::max(0.2, command.swing->duration_scale) : 1.0);
 
   // Balance feedback inputs in the character frame.
   const Eigen::Vector3d d_C = q_WC.conjugate() * (state.p_WCom - state.joints[ankle_[st]].anchor_W);
@@ -216,6 +217,20 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
       character_frame_[j] = traj.frame == TrajectoryDef::Frame::kCharacter;
       strength_[j] = strength;
     }
+  }
+
+  // A skill's changes to this swing, on top of the walking targets.
+  if (command.swing) {
+    const SwingAdjust& a = *command.swing;
+    Eigen::Quaterniond& hip = target_[hip_[sw]];
+    // About the heading frame's axes (the target is in that frame): a roll
+    // applied after the flexion would twist a raised leg instead of moving its foot sideways.
+    hip = Eigen::Quaterniond(Eigen::AngleAxisd(a.hip_roll, Eigen::Vector3d::UnitX())) *
+          Eigen::Quaterniond(Eigen::AngleAxisd(a.hip_pitch, Eigen::Vector3d::UnitY())) * hip;
+    Eigen::Quaterniond& knee = target_[knee_[sw]];
+    double knee_angle = 2.0 * std::atan2(knee.y(), knee.w()) + a.knee;
+    if (a.knee_max) knee_angle = std::min(knee_angle, *a.knee_max);
+    knee = Eigen::Quaterniond(Eigen::AngleAxisd(knee_angle, Eigen::Vector3d::UnitY()));
   }
 
   // A commanded footstep: the swing ankle follows a path to it by leg IK.
@@ -277,7 +292,11 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
     const JointDef& joint = m.joints[j];
     const BodyState& parent = state.bodies[joint.parent];
     const BodyState& child = state.bodies[joint.child];
-    const JointGainsDef& g = def_.joint_gains[j];
+    JointGainsDef g = def_.joint_gains[j];
+    if (command.swing) {
+      if (command.swing->hip_gains && static_cast<int>(j) == hip_[sw]) g.gains = *command.swing->hip_gains;
+      if (command.swing->knee_gains && static_cast<int>(j) == knee_[sw]) g.gains = *command.swing->knee_gains;
+    }
     Eigen::Vector3d e_W, w_W;  // orientation error and relative angular velocity, W
     if (character_frame_[j]) {
       const bool swing_leg = m.bodies[joint.child].foot == (sw == 0 ? FootSide::kLeft : FootSide::kRight) ||
@@ -325,11 +344,12 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
   if (fel_on) apply_fel(nj, &tau_root_W);
   const double f_st = std::max(0.0, state.foot_grf_W[st].z());
   const double f_sw = std::max(0.0, state.foot_grf_W[sw].z());
-  if (f_st + f_sw > 1e-6) {
+  const bool torso_anyway = command.swing && command.swing->torso_without_load;
+  if (f_st + f_sw > 1e-6 || torso_anyway) {
     // The pelvis feels −Σ τ of its child joints; make that sum equal τ_root.
     Eigen::Vector3d makeup = -tau_root_W;
     for (int j : root_children_) makeup -= tau_W[j];
-    const double r = f_st / (f_st + f_sw);
+    const double r = f_st + f_sw > 1e-6 ? f_st / (f_st + f_sw) : 1.0;
     tau_W[hip_[st]] += r * makeup;
     tau_W[hip_[sw]] += (1.0 - r) * makeup;
     for (int side = 0; side < 2; ++side) {
@@ -349,17 +369,22 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
                        f_sw > def_.contact_force;
   // A commanded footstep waits for its touch-down (up to 1.5 T): switching onto
   // a foot still in the air is a fall.
-  const double timeout = command.footstep_C && gs.transition == GaitStateDef::Transition::kFootContact ? 1.5 : 1.0;
+  const bool wait = command.footstep_C || (command.swing && command.swing->wait_for_touchdown);
+  const double timeout = wait && gs.transition == GaitStateDef::Transition::kFootContact ? 1.5 : 1.0;
   if (touched || phase_ >= timeout) {
     // Speed correction from the step just finished (after the start-up steps).
     if (steps_taken_ >= 2 && step_time_ > 0.0) {
-      const Eigen::Vector3d forward_W = heading_rotation(heading_ref_) * Eigen::Vector3d::UnitX();
+      // Judge the step along where the pelvis faces: measured along the
+      // reference, a walker that lags a fast heading change would see "too
+      // slow" and speed up, which makes turning harder still.
+      const double facing = heading_of(state.bodies[m.root].q_WB);
+      const Eigen::Vector3d forward_W = heading_rotation(facing) * Eigen::Vector3d::UnitX();
       const double measured = (state.p_WCom - step_start_com_W_).dot(forward_W) / step_time_;
       speed_correction_ = std::clamp(speed_correction_ + def_.steering.speed_gain * (command.speed - measured),
                                      -def_.steering.speed_correction_limit, def_.steering.speed_correction_limit);
       // Sideways: the same per-step correction. Left and right steps move the
       // COM oppositely, so judge the pair: average this step with the last.
-      const Eigen::Vector3d left_W = heading_rotation(heading_ref_) * Eigen::Vector3d::UnitY();
+      const Eigen::Vector3d left_W = heading_rotation(facing) * Eigen::Vector3d::UnitY();
       const double lateral = (state.p_WCom - step_start_com_W_).dot(left_W) / step_time_;
       const double pair = 0.5 * (lateral + last_step_lateral_);
       last_step_lateral_ = lateral;

@@ -19,9 +19,28 @@
 #include "soccerbiped/character_state.hpp"
 #include "soccerbiped/feedback_error_learning.hpp"
 #include "soccerbiped/leg_ik.hpp"
+#include "soccerbiped/pd_servo.hpp"
 #include "soccerbiped/walk_controller_def.hpp"
 
 namespace soccerbiped {
+
+/// Changes a skill (kick, tap) makes to the current swing, on top of the
+/// walking targets and their balance feedback. Angles in rad, this tick.
+struct SwingAdjust {
+  double hip_pitch = 0.0;   ///< added to the swing hip's sagittal target (− = flex, leg forward)
+  double hip_roll = 0.0;    ///< about the heading frame's x: + moves the swing foot left (+y_C)
+  double knee = 0.0;        ///< added to the swing knee target (+ = flex)
+  std::optional<double> knee_max;  ///< caps the swing knee target (a snap to extension)
+  std::optional<PdGains> hip_gains, knee_gains;  ///< replace the swing hip/knee gains
+  /// Multiplies the step duration (0.8: a 20% faster swing); read every tick.
+  double duration_scale = 1.0;
+  /// Never switch stance on time alone while the swing foot is in the air (up
+  /// to 1.5 T): a kick's follow-through must touch down first.
+  bool wait_for_touchdown = false;
+  /// Keep the torso control on the stance hip even when no foot carries load
+  /// (a vigorous kick can lift the body for a moment).
+  bool torso_without_load = false;
+};
 
 /// Walk targets set by a program or a higher-level skill.
 struct WalkCommand {
@@ -34,6 +53,8 @@ struct WalkCommand {
   /// (swing) character frame: x forward, y left [m]. While set, the swing leg
   /// follows a path to it by inverse kinematics instead of the balance feedback.
   std::optional<Eigen::Vector2d> footstep_C;
+  /// Skill changes to the current swing (empty: plain walking).
+  std::optional<SwingAdjust> swing;
 };
 
 class WalkController {
@@ -51,6 +72,7 @@ class WalkController {
 
   // Gait introspection.
   Side stance() const { return stance_; }
+  Side swing_side() const { return other(stance_); }
   double phase() const { return phase_; }
   int state_index() const { return state_; }
   int steps_taken() const { return steps_taken_; }
@@ -66,6 +88,14 @@ class WalkController {
   const std::optional<Eigen::Vector3d>& last_footstep_target_W() const { return last_footstep_target_W_; }
   /// Where the last touch-down put the new stance ankle [m], W.
   const Eigen::Vector3d& last_footstep_W() const { return last_footstep_W_; }
+  /// Target orientation of every joint this tick (the "ghost" pose), relative to
+  /// its parent, or (when character_frame_target(j)) of the child in the heading frame.
+  const std::vector<Eigen::Quaterniond>& joint_targets() const { return target_; }
+  bool character_frame_target(int joint) const { return character_frame_[joint]; }
+  /// Joint indices of the legs, by side (0 left, 1 right).
+  int hip_joint(Side s) const { return hip_[static_cast<int>(s)]; }
+  int knee_joint(Side s) const { return knee_[static_cast<int>(s)]; }
+  int ankle_joint(Side s) const { return ankle_[static_cast<int>(s)]; }
   const WalkControllerDef& def() const { return def_; }
   /// Mean squared orientation error of the tracked joints this tick [rad²]
   /// (every PD-tracked joint except the stance hip, whose torque is the torso's).

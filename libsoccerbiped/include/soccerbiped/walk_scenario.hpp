@@ -13,7 +13,11 @@
 #include <Eigen/Core>
 
 #include "soccerbiped/backend_registry.hpp"
+#include "soccerbiped/ball.hpp"
 #include "soccerbiped/character_model.hpp"
+#include "soccerbiped/goal.hpp"
+#include "soccerbiped/soccer_controller_def.hpp"
+#include "soccerbiped/strike_aim.hpp"
 #include "soccerbiped/walk_controller.hpp"
 #include "soccerbiped/walk_controller_def.hpp"
 #include "soccerbiped/world_config.hpp"
@@ -32,8 +36,30 @@ struct HeadingEvent { double time = 0.0; double heading = 0.0; };
 struct SpeedEvent { double time = 0.0; double speed = 0.0; };
 struct LateralEvent { double time = 0.0; double lateral_speed = 0.0; };
 
+/// What the biped is asked to do.
+enum class ScenarioSkill { kWalk, kDribble, kKick };
+
+/// A ball released at the start: centre on the ground at `p_W`, rolling with `v_W`.
+struct BallRelease {
+  Eigen::Vector2d p_W = Eigen::Vector2d(1.5, 0.0);  ///< [m], W
+  Eigen::Vector2d v_W = Eigen::Vector2d::Zero();    ///< [m/s], W (rolling, spin to match)
+};
+
+/// Everything one run needs. (The name is historical: it runs dribbles and kicks too.)
 struct WalkScenario {
   std::string name = "walk";
+  ScenarioSkill skill = ScenarioSkill::kWalk;
+  std::optional<BallRelease> ball;
+  BallParams ball_params;
+  std::optional<GoalDef> goal;
+  /// Kick on an open field: where to kick toward [m], W, and how far [m].
+  std::optional<Eigen::Vector2d> kick_target_W;
+  std::optional<double> kick_distance;
+  /// Skill parameters (empty: the built-in dribble.json / kick.json).
+  std::optional<SoccerControllerDef> soccer;
+  /// A soccer run ends this long after its outcome is decided (goal, or the
+  /// kicked ball at rest) [s], and a kick run lasts at least this long after the kick.
+  double linger = 3.0;
   std::string backend = "ode";
   double dt = 1.0 / 2000.0;   ///< [s]
   double duration = 20.0;     ///< simulated time [s]
@@ -75,6 +101,41 @@ struct WalkSample {
   Eigen::Vector3d p_WCom = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_WCom = Eigen::Vector3d::Zero();
   double heading = 0.0;       ///< pelvis heading [rad]
+  std::optional<Eigen::Vector3d> p_WBall;  ///< ball centre, if there is a ball [m]
+};
+
+/// The ball's part of the report.
+struct BallReport {
+  Eigen::Vector3d start = Eigen::Vector3d::Zero(), end = Eigen::Vector3d::Zero();  ///< [m], W
+  double max_speed = 0.0;     ///< [m/s]
+  int touches = 0;            ///< character–ball contact events (0.05 s apart at least)
+  std::optional<double> first_touch_time;
+  /// Largest horizontal ball–COM distance from the first touch to the goal (or the end) [m].
+  double max_distance_from_com = 0.0;
+  /// Mean horizontal ball speed toward the goal from the first touch to the goal [m/s].
+  double mean_speed_after_first_touch = 0.0;
+  double distance_travelled = 0.0;  ///< start to end, horizontal [m]
+};
+
+struct GoalReport {
+  bool scored = false;
+  std::optional<double> time;
+  std::optional<Eigen::Vector3d> crossing;  ///< where the ball crossed the goal plane [m]
+  /// Signed distance of the crossing from the mouth's centre along the goal line [m].
+  std::optional<double> lateral_miss;
+};
+
+struct KickReport {
+  double time = 0.0;          ///< first foot–ball contact [s]
+  double ball_speed = 0.0;    ///< largest ball speed within 0.1 s after contact [m/s]
+  double foot_speed = 0.0;    ///< kicking toe speed at contact [m/s]
+  std::string leg;            ///< "left" or "right"
+  StrikePoint strike_point;   ///< planned
+  double contact_offset = 0.0;  ///< measured toe offset from the ball centre, + left [m]
+  double launch_direction = 0.0;  ///< ball velocity heading right after the kick [rad]
+  std::optional<double> rest_distance;  ///< kick point to where the ball came to rest [m]
+  std::optional<double> commanded_distance;  ///< [m]
+  bool walking_after = false; ///< no fall in the linger time after the kick
 };
 
 struct Footstep {
@@ -101,6 +162,12 @@ struct ScenarioReport {
   std::vector<std::string> warnings;
   std::vector<WalkSample> samples;
   std::vector<Footstep> footsteps;
+  std::optional<BallReport> ball;
+  std::optional<GoalReport> goal;
+  std::optional<KickReport> kick;
+  std::optional<GoalDef> goal_def;       ///< the goal as placed (for plots)
+  std::optional<Eigen::Vector2d> goal_normal_W;
+  int re_approaches = 0, taps = 0;
 
   /// Mean horizontal speed of the COM along `heading` over [t0, t1] [m/s].
   double mean_speed_along(double heading, double t0, double t1) const;

@@ -1,0 +1,24 @@
+// soccerbiped-kick: Walk to the ball and kick it into the goal from a distance, or a commanded distance toward a target on an open field.
+// Exit status: 0 goal scored (kick: or the open-field kick done) without a fall,
+// 1 the task failed, 2 bad input.
+
+#include "example_cli.hpp"
+#include "soccerbiped_builtin_backends.hpp"
+
+int main(int argc, char** argv) {
+  using namespace soccerbiped;
+  CLI::App app("Walk to the ball and kick it into the goal from a distance, or a commanded distance toward a target on an open field.", "soccerbiped-kick");
+  examples::CommonOptions common;
+  common.duration = 30.0;
+  examples::add_common_options(app, common);
+  examples::SoccerOptions soccer;
+  examples::add_soccer_options(app, soccer, /*kick=*/true);
+
+  return examples::guarded_main(app, argc, argv, [&] {
+    WalkScenario s;
+    s.skill = ScenarioSkill::kKick;
+    examples::apply_common_options(common, &s);
+    examples::apply_soccer_options(common, soccer, ScenarioSkill::kKick, &s);
+    return examples::finish(common, run_walk_scenario(s, builtin_backends()));
+  });
+}

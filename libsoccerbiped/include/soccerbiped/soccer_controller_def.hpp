@@ -1,0 +1,91 @@
+#pragma once
+/// @file
+/// The soccer skills' parameters as data (controllers/dribble.json and
+/// controllers/kick.json): ball approach, dribble and kick. Every field has
+/// the default below, so a file need only name what it changes.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "soccerbiped/pd_servo.hpp"
+
+namespace soccerbiped {
+
+/// Walking to a point behind the ball on the line ball → target, then along it.
+struct ApproachDef {
+  double speed = 0.9;              ///< walking speed far from the ball [m/s]
+  double near_speed = 0.7;         ///< speed within near_distance of the ball [m/s]
+  double near_distance = 1.5;      ///< [m]
+  /// The COM path runs this far to the left of the ball's line (+ = left of
+  /// the direction of play) [m]: it puts the ball in one foot's lane.
+  double lane_offset = 0.05;
+  double behind_distance = 0.8;    ///< the approach point behind the ball [m]
+  double side_clearance = 0.7;     ///< how wide to pass a ball to get behind it [m]
+  /// Within this cross-track error [m] (plus 0.3 m per m of distance behind the
+  /// ball) the walker is on the line and corrects by side-stepping.
+  double on_line_tolerance = 0.35;
+  double lateral_gain = 1.5;       ///< sideways speed per metre of cross-track error [1/s]
+  double max_lateral_speed = 0.3;  ///< [m/s]
+  double heading_gain = 0.8;       ///< heading offset per metre of cross-track error [rad/m]
+  double max_heading_offset = 0.4; ///< [rad]
+  double intercept_speed = 0.8;    ///< walker speed assumed when predicting a rolling ball [m/s]
+};
+
+/// Dribbling: walking through the ball along the line toward the goal.
+struct DribbleDef {
+  double speed = 0.9;              ///< [m/s]
+  /// A tap: the swing that meets the ball is shortened and its foot aimed
+  /// along the line. Armed at touch-down when the ball is this far ahead of
+  /// the new stance ankle [m] and within lateral_window of the swing foot's lane.
+  bool tap = true;
+  Eigen::Vector2d tap_window{0.1, 0.4};
+  double tap_lateral_window = 0.12;  ///< [m]
+  double tap_duration_scale = 0.95;
+  /// Swing hip and knee gains multiplied by this for boost_time after a touch.
+  double boost_scale = 1.3;
+  double boost_time = 0.1;         ///< [s]
+  /// Ball farther than this from the COM, or behind it: approach again [m].
+  double lost_distance = 1.2;
+};
+
+/// A kick: a walking step reshaped into a strike.
+struct KickDef {
+  std::string leg = "right";       ///< "left", "right" or "auto" (the foot whose lane holds the ball)
+  double approach_speed = 0.6;     ///< speed over the last metres [m/s]
+  double slow_distance = 2.0;      ///< [m]
+  /// The kick step starts at a touch-down that leaves the ball this far ahead
+  /// of the new stance ankle [m], with the ball within lateral_window of the
+  /// kicking foot's lane.
+  Eigen::Vector2d window{0.12, 0.5};
+  double lateral_window = 0.15;    ///< [m]
+  double duration_scale = 0.8;     ///< the kick step is this much shorter
+  /// Swing hip flexion bump a·exp(−((φ−c)/w)²) (a < 0 flexes) and knee pre-flex bump.
+  double hip_bump = -0.8, hip_bump_phase = 0.6, hip_bump_width = 0.2;
+  double knee_bump = 0.8, knee_bump_phase = 0.45, knee_bump_width = 0.2;
+  double knee_snap_phase = 0.5;    ///< from here the knee target is capped at knee_snap_max
+  double knee_snap_max = 0.1;      ///< [rad]
+  std::vector<double> kick_knee_gains{450.0, 45.0};  ///< kp, kd during the strike
+  /// Coronal aim: hip roll per metre of foot-to-strike-point lateral error, and its limit.
+  double aim_gain = 4.0, aim_limit = 0.25;
+  /// Lateral strike offset per radian of wanted deflection [m/rad] (strike the
+  /// ball's right side to send it left): about 1/5.4 per the soccer spike.
+  double strike_offset_per_rad = 0.18;
+  double max_strike_offset = 0.04; ///< [m]
+  /// After the ball leaves the foot: plain walking targets with these gains until touch-down.
+  PdGains post_hip{800.0, 60.0}, post_knee{600.0, 40.0};
+  int post_kick_steps = 3;         ///< walking steps counted as recovery
+  /// Commanded distance [m] → strength in [0, 1.5] scaling the bumps; a table, linear between points.
+  std::vector<Eigen::Vector2d> strength_by_distance{{5.0, 0.5}, {11.0, 1.0}, {20.0, 1.2}};
+};
+
+struct SoccerControllerDef {
+  std::string name;
+  std::string source;              ///< file the definition came from (for messages)
+  ApproachDef approach;
+  DribbleDef dribble;
+  KickDef kick;
+};
+
+}  // namespace soccerbiped

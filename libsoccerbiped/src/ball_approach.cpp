@@ -1,0 +1,66 @@
+#include "soccerbiped/ball_approach.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "soccerbiped/ball_prediction.hpp"
+#include "soccerbiped/heading.hpp"
+
+namespace soccerbiped {
+
+ApproachOutput BallApproach::update(const Eigen::Vector2d& p_WCom, double heading, const Eigen::Vector2d& p_WBall,
+                                    const Eigen::Vector2d& v_WBall, const Eigen::Vector2d& target_W,
+                                    double lane_offset, bool predict) const {
+  ApproachOutput out;
+  // Aim at where a rolling ball will be when we can get there.
+  out.aim_ball_W = predict && v_WBall.norm() > 0.05
+                       ? intercept_rolling_ball(p_WBall, v_WBall, ball_, p_WCom, def_.intercept_speed).p_W
+                       : p_WBall;
+  Eigen::Vector2d g = target_W - out.aim_ball_W;
+  if (g.norm() < 1e-6) g = Eigen::Vector2d(std::cos(heading), std::sin(heading));
+  g.normalize();
+  out.line_W = g;
+  const Eigen::Vector2d n(-g.y(), g.x());
+  const Eigen::Vector2d rel = p_WCom - out.aim_ball_W;
+  out.along = rel.dot(g);
+  out.cross = rel.dot(n) - lane_offset;
+  out.distance = (p_WCom - p_WBall).norm();
+  const double line_heading = std::atan2(g.y(), g.x());
+
+  const double tolerance = def_.on_line_tolerance + 0.3 * std::max(0.0, -out.along);
+  const bool behind = out.along < -0.05;
+  const bool facing = std::abs(wrap_angle(heading - line_heading)) < 0.7;
+  if (behind && std::abs(out.cross) < tolerance && facing) {
+    // On the line: face along it, steer a little, side-step the rest.
+    out.on_line = true;
+    out.heading = line_heading - std::clamp(def_.heading_gain * out.cross, -def_.max_heading_offset,
+                                            def_.max_heading_offset);
+    out.lateral_speed = -std::clamp(def_.lateral_gain * out.cross, -def_.max_lateral_speed, def_.max_lateral_speed);
+    out.speed = out.distance < def_.near_distance ? def_.near_speed : def_.speed;
+    return out;
+  }
+  // Off the line: walk to a waypoint. Ahead of (or level with) the ball, pass
+  // it on the side we are on, then come round behind it.
+  const double side = rel.dot(n) >= 0.0 ? 1.0 : -1.0;
+  Eigen::Vector2d waypoint;
+  if (!behind) {
+    const bool beside = std::abs(rel.dot(n)) > 0.8 * def_.side_clearance;
+    if (beside)
+      waypoint = out.aim_ball_W - def_.behind_distance * g + side * def_.side_clearance * n;
+    else
+      waypoint = out.aim_ball_W + side * def_.side_clearance * n - 0.2 * g;
+  } else {
+    // Behind but off the line: rejoin it ahead of us, short of the ball.
+    const double s = std::min(out.along * 0.5, -def_.behind_distance);
+    waypoint = out.aim_ball_W + s * g + lane_offset * n;
+  }
+  const Eigen::Vector2d to = waypoint - p_WCom;
+  out.heading = to.norm() > 1e-6 ? std::atan2(to.y(), to.x()) : heading;
+  // Slow down while facing far from where we go, so the turn happens on the spot.
+  const double turn = std::abs(wrap_angle(out.heading - heading));
+  out.speed = turn > 1.2 ? 0.3 : def_.speed;
+  out.lateral_speed = 0.0;
+  return out;
+}
+
+}  // namespace soccerbiped
