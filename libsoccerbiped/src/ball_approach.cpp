@@ -28,32 +28,29 @@ ApproachOutput BallApproach::update(const Eigen::Vector2d& p_WCom, double headin
   const double line_heading = std::atan2(g.y(), g.x());
 
   const double tolerance = def_.on_line_tolerance + 0.3 * std::max(0.0, -out.along);
-  const bool behind = out.along < -0.05;
+  // Behind the ball far enough for the cross-track error left to be closed
+  // before reaching it: then steer onto the line (a vector field).
+  const bool behind = out.along < -0.05 - 0.8 * std::max(0.0, std::abs(out.cross) - 0.1);
   const bool facing = std::abs(wrap_angle(heading - line_heading)) < 0.7;
-  if (behind && std::abs(out.cross) < tolerance && facing) {
-    // On the line: face along it, steer a little, side-step the rest.
-    out.on_line = true;
-    out.heading = line_heading - std::clamp(def_.heading_gain * out.cross, -def_.max_heading_offset,
-                                            def_.max_heading_offset);
-    out.lateral_speed = -std::clamp(def_.lateral_gain * out.cross, -def_.max_lateral_speed, def_.max_lateral_speed);
-    out.speed = out.distance < def_.near_distance ? def_.near_speed : def_.speed;
+  if (behind) {
+    out.on_line = std::abs(out.cross) < tolerance && facing;
+    const double gain = out.on_line ? def_.heading_gain : 1.5;
+    const double limit = out.on_line ? def_.max_heading_offset : 1.1;
+    out.heading = line_heading - std::clamp(gain * out.cross, -limit, limit);
+    if (out.on_line)
+      out.lateral_speed = -std::clamp(def_.lateral_gain * out.cross, -def_.max_lateral_speed, def_.max_lateral_speed);
+    const double turn = std::abs(wrap_angle(out.heading - heading));
+    out.speed = turn > 1.2 ? 0.3 : out.distance < def_.near_distance ? def_.near_speed : def_.speed;
     return out;
   }
-  // Off the line: walk to a waypoint. Ahead of (or level with) the ball, pass
-  // it on the side we are on, then come round behind it.
+  // Level with or ahead of the ball: pass it on the side we are on, then come
+  // round behind it.
   const double side = rel.dot(n) >= 0.0 ? 1.0 : -1.0;
   Eigen::Vector2d waypoint;
-  if (!behind) {
-    const bool beside = std::abs(rel.dot(n)) > 0.8 * def_.side_clearance;
-    if (beside)
-      waypoint = out.aim_ball_W - def_.behind_distance * g + side * def_.side_clearance * n;
-    else
-      waypoint = out.aim_ball_W + side * def_.side_clearance * n - 0.2 * g;
-  } else {
-    // Behind but off the line: rejoin it ahead of us, short of the ball.
-    const double s = std::min(out.along * 0.5, -def_.behind_distance);
-    waypoint = out.aim_ball_W + s * g + lane_offset * n;
-  }
+  if (std::abs(rel.dot(n)) < 0.8 * def_.side_clearance && out.along > -0.3)
+    waypoint = out.aim_ball_W + side * def_.side_clearance * n - 0.2 * g;
+  else
+    waypoint = out.aim_ball_W - def_.behind_distance * g + side * def_.side_clearance * n;
   const Eigen::Vector2d to = waypoint - p_WCom;
   out.heading = to.norm() > 1e-6 ? std::atan2(to.y(), to.x()) : heading;
   // Slow down while facing far from where we go, so the turn happens on the spot.

@@ -70,6 +70,8 @@ void read_dribble(const JsonNode& n, DribbleDef* d) {
   range(n, "tap_window", &d->tap_window);
   positive(n, "tap_lateral_window", &d->tap_lateral_window);
   positive(n, "tap_duration_scale", &d->tap_duration_scale);
+  non_negative(n, "tap_aim_gain", &d->tap_aim_gain);
+  non_negative(n, "tap_aim_limit", &d->tap_aim_limit);
   positive(n, "boost_scale", &d->boost_scale);
   non_negative(n, "boost_time", &d->boost_time);
   positive(n, "lost_distance", &d->lost_distance);

@@ -202,7 +202,19 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
       if (tap_this_step_ || t < boost_until_ || stride_scale_ != 1.0) {
         SwingAdjust a;
         a.duration_scale = stride_scale_;
-        if (tap_this_step_) a.duration_scale = def_.dribble.tap_duration_scale;
+        if (tap_this_step_ && !touching_) {
+          // Aim the tapping toe at the ball's centre, across the line only as far as the limit.
+          a.duration_scale = def_.dribble.tap_duration_scale;
+          const Eigen::Vector2d fwd(std::cos(walk.heading_reference()), std::sin(walk.heading_reference()));
+          const Eigen::Vector2d left(-fwd.y(), fwd.x());
+          const Eigen::Vector2d toe = s.bodies[toe_body_[static_cast<int>(swing)]].p_WB.head<2>();
+          const StrikePoint strike = choose_strike_point(ball.p_WBl.head<2>(), ball_.radius, walk.heading_reference(),
+                                                         target_W_, def_.kick.strike_offset_per_rad,
+                                                         def_.kick.max_strike_offset);
+          const double error_y = (ball.p_WBl.head<2>() - toe).dot(left) + strike.offset;
+          a.hip_roll = std::clamp(def_.dribble.tap_aim_gain * error_y, -def_.dribble.tap_aim_limit,
+                                  def_.dribble.tap_aim_limit);
+        }
         if (t < boost_until_ && def_.dribble.boost_scale != 1.0) {
           const PdGains& hip = walk.def().joint_gains[walk.hip_joint(swing)].gains;
           const PdGains& knee = walk.def().joint_gains[walk.knee_joint(swing)].gains;

@@ -389,8 +389,8 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
       const double pair = 0.5 * (lateral + last_step_lateral_);
       last_step_lateral_ = lateral;
       if (command.lateral_speed != 0.0 || lateral_correction_ != 0.0)
-        lateral_correction_ = std::clamp(lateral_correction_ + def_.steering.speed_gain * (command.lateral_speed - pair),
-                                         -def_.steering.speed_correction_limit, def_.steering.speed_correction_limit);
+        lateral_correction_ = std::clamp(lateral_correction_ + def_.steering.lateral_gain * (command.lateral_speed - pair),
+                                         -def_.steering.lateral_correction_limit, def_.steering.lateral_correction_limit);
     }
     switch_stance(state);
   }

@@ -142,6 +142,8 @@ WalkControllerDef parse_document(const nlohmann::json& doc, const std::string& s
     st.default_speed = optional_number(s, "default_speed", st.default_speed);
     st.speed_gain = optional_number(s, "speed_gain", st.speed_gain);
     st.speed_correction_limit = optional_number(s, "speed_correction_limit", st.speed_correction_limit);
+    st.lateral_gain = optional_number(s, "lateral_gain", st.lateral_gain);
+    st.lateral_correction_limit = optional_number(s, "lateral_correction_limit", st.lateral_correction_limit);
     st.heading_rate = optional_number(s, "heading_rate", st.heading_rate);
     st.swing_frame_lead = optional_number(s, "swing_frame_lead", st.swing_frame_lead);
     if (st.heading_rate <= 0) s.at("heading_rate").fail("must be > 0");

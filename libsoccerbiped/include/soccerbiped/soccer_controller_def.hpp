@@ -43,6 +43,8 @@ struct DribbleDef {
   Eigen::Vector2d tap_window{0.1, 0.4};
   double tap_lateral_window = 0.12;  ///< [m]
   double tap_duration_scale = 0.95;
+  /// The tap's lateral aim: swing hip roll per metre of toe-to-ball lateral error, and its limit [rad].
+  double tap_aim_gain = 3.0, tap_aim_limit = 0.12;
   /// Swing hip and knee gains multiplied by this for boost_time after a touch.
   double boost_scale = 1.3;
   double boost_time = 0.1;         ///< [s]

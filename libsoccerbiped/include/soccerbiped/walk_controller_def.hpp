@@ -85,6 +85,10 @@ struct SteeringDef {
   std::vector<SpeedPoint> schedule;      ///< sorted by speed; interpolated
   double speed_gain = 0.5;               ///< v_des correction per step per (m/s) of speed error
   double speed_correction_limit = 0.5;   ///< |correction| bound [m/s]
+  /// Sideways: the same per-step correction, with its own gain and bound (a
+  /// lower gain keeps a changing sideways command from overshooting).
+  double lateral_gain = 0.5;
+  double lateral_correction_limit = 0.5;
   double heading_rate = 1.0;             ///< max turn rate of the heading reference [rad/s]
   double swing_frame_lead = 0.4;         ///< swing targets lead the pelvis heading by ≤ this [rad]
 };
