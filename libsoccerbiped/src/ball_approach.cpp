@@ -8,7 +8,8 @@
 
 namespace soccerbiped {
 
-ApproachOutput BallApproach::update(const Eigen::Vector2d& p_WCom, double heading, const Eigen::Vector2d& p_WBall,
+ApproachOutput BallApproach::update(const Eigen::Vector2d& p_WCom, const Eigen::Vector2d& v_WCom, double heading,
+                                    const Eigen::Vector2d& p_WBall,
                                     const Eigen::Vector2d& v_WBall, const Eigen::Vector2d& target_W,
                                     double lane_offset, bool predict) const {
   ApproachOutput out;
@@ -30,27 +31,33 @@ ApproachOutput BallApproach::update(const Eigen::Vector2d& p_WCom, double headin
   const double tolerance = def_.on_line_tolerance + 0.3 * std::max(0.0, -out.along);
   // Behind the ball far enough for the cross-track error left to be closed
   // before reaching it: then steer onto the line (a vector field).
-  const bool behind = out.along < -0.05 - 0.8 * std::max(0.0, std::abs(out.cross) - 0.1);
+  const bool behind = out.along < -0.3 - 1.2 * std::max(0.0, std::abs(out.cross) - 0.15);
   const bool facing = std::abs(wrap_angle(heading - line_heading)) < 0.7;
   if (behind) {
     out.on_line = std::abs(out.cross) < tolerance && facing;
-    const double gain = out.on_line ? def_.heading_gain : 1.5;
-    const double limit = out.on_line ? def_.max_heading_offset : 1.1;
-    out.heading = line_heading - std::clamp(gain * out.cross, -limit, limit);
-    if (out.on_line)
-      out.lateral_speed = -std::clamp(def_.lateral_gain * out.cross, -def_.max_lateral_speed, def_.max_lateral_speed);
+    if (out.on_line) {
+      // Near the line: stay square to it and side-step, damped by the
+      // cross-track velocity (the walk answers a sideways command ~1 s late).
+      out.heading = line_heading - std::clamp(def_.heading_gain * out.cross, -def_.max_heading_offset,
+                                              def_.max_heading_offset);
+      const double v_cross = v_WCom.dot(n);
+      out.lateral_speed = std::clamp(-def_.lateral_gain * out.cross - def_.lateral_damping * v_cross,
+                                     -def_.max_lateral_speed, def_.max_lateral_speed);
+    } else {
+      out.heading = line_heading - std::clamp(1.0 * out.cross, -0.8, 0.8);
+    }
     const double turn = std::abs(wrap_angle(out.heading - heading));
     out.speed = turn > 1.2 ? 0.3 : out.distance < def_.near_distance ? def_.near_speed : def_.speed;
     return out;
   }
-  // Level with or ahead of the ball: pass it on the side we are on, then come
-  // round behind it.
+  // Level with or ahead of the ball: pass it on the side we are on; else head
+  // for a point on the line behind it, the farther back the farther off we are.
   const double side = rel.dot(n) >= 0.0 ? 1.0 : -1.0;
   Eigen::Vector2d waypoint;
-  if (std::abs(rel.dot(n)) < 0.8 * def_.side_clearance && out.along > -0.3)
-    waypoint = out.aim_ball_W + side * def_.side_clearance * n - 0.2 * g;
+  if (std::abs(rel.dot(n)) < def_.side_clearance && out.along > -0.3)
+    waypoint = out.aim_ball_W + side * def_.side_clearance * n - 0.3 * g;
   else
-    waypoint = out.aim_ball_W - def_.behind_distance * g + side * def_.side_clearance * n;
+    waypoint = out.aim_ball_W - (def_.behind_distance + std::abs(out.cross)) * g + lane_offset * n;
   const Eigen::Vector2d to = waypoint - p_WCom;
   out.heading = to.norm() > 1e-6 ? std::atan2(to.y(), to.x()) : heading;
   // Slow down while facing far from where we go, so the turn happens on the spot.

@@ -57,6 +57,7 @@ void read_approach(const JsonNode& n, ApproachDef* a) {
   positive(n, "on_line_tolerance", &a->on_line_tolerance);
   non_negative(n, "lateral_gain", &a->lateral_gain);
   non_negative(n, "max_lateral_speed", &a->max_lateral_speed);
+  non_negative(n, "lateral_damping", &a->lateral_damping);
   non_negative(n, "heading_gain", &a->heading_gain);
   non_negative(n, "max_heading_offset", &a->max_heading_offset);
   positive(n, "intercept_speed", &a->intercept_speed);

@@ -67,7 +67,7 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
   const double t = s.time;
   const Eigen::Vector2d p_com = s.p_WCom.head<2>();
   const double heading = heading_of(s.bodies[model_.root].q_WB);
-  approach_ = approach_ctl_.update(p_com, heading, ball.p_WBl.head<2>(), ball.v_WBl.head<2>(), target_W_,
+  approach_ = approach_ctl_.update(p_com, s.v_WCom.head<2>(), heading, ball.p_WBl.head<2>(), ball.v_WBl.head<2>(), target_W_,
                                    lane_offset(), phase_ != TaskPhase::kDribble);
   const Eigen::Vector2d g = approach_.line_W;
   const Eigen::Vector2d n(-g.y(), g.x());

@@ -32,10 +32,11 @@ class BallApproach {
  public:
   BallApproach(const ApproachDef& def, const BallParams& ball) : def_(def), ball_(ball) {}
 
-  /// `p_WCom` COM, `heading` the pelvis heading [rad]; `p_WBall`, `v_WBall` the
+  /// `p_WCom`, `v_WCom` COM position and velocity, `heading` the pelvis heading [rad]; `p_WBall`, `v_WBall` the
   /// ball's centre and velocity (horizontal parts used); `target_W` where the
   /// ball should go. `lane_offset` overrides def.lane_offset (the kick picks a lane).
-  ApproachOutput update(const Eigen::Vector2d& p_WCom, double heading, const Eigen::Vector2d& p_WBall,
+  ApproachOutput update(const Eigen::Vector2d& p_WCom, const Eigen::Vector2d& v_WCom, double heading,
+                        const Eigen::Vector2d& p_WBall,
                         const Eigen::Vector2d& v_WBall, const Eigen::Vector2d& target_W, double lane_offset,
                         bool predict = true) const;
 

@@ -28,6 +28,8 @@ struct ApproachDef {
   double on_line_tolerance = 0.35;
   double lateral_gain = 1.5;       ///< sideways speed per metre of cross-track error [1/s]
   double max_lateral_speed = 0.3;  ///< [m/s]
+  /// Sideways speed per m/s of cross-track velocity (damping) [1].
+  double lateral_damping = 0.6;
   double heading_gain = 0.8;       ///< heading offset per metre of cross-track error [rad/m]
   double max_heading_offset = 0.4; ///< [rad]
   double intercept_speed = 0.8;    ///< walker speed assumed when predicting a rolling ball [m/s]
