@@ -34,7 +34,7 @@ ApproachOutput BallApproach::update(const Eigen::Vector2d& p_WCom, const Eigen::
   const bool behind = out.along < -0.3 - 1.2 * std::max(0.0, std::abs(out.cross) - 0.15);
   const bool facing = std::abs(wrap_angle(heading - line_heading)) < 0.7;
   if (behind) {
-    out.on_line = std::abs(out.cross) < tolerance && facing;
+    out.on_line = std::abs(out.cross) < tolerance && facing && std::abs(v_WCom.dot(n)) < 0.4;
     if (out.on_line) {
       // Near the line: stay square to it and side-step, damped by the
       // cross-track velocity (the walk answers a sideways command ~1 s late).
@@ -44,7 +44,10 @@ ApproachOutput BallApproach::update(const Eigen::Vector2d& p_WCom, const Eigen::
       out.lateral_speed = std::clamp(-def_.lateral_gain * out.cross - def_.lateral_damping * v_cross,
                                      -def_.max_lateral_speed, def_.max_lateral_speed);
     } else {
-      out.heading = line_heading - std::clamp(1.0 * out.cross, -0.8, 0.8);
+      // Aim by where the cross-track error is heading (the walk turns at a
+      // bounded rate: without the look-ahead it overshoots the line).
+      const double predicted = out.cross + 1.2 * v_WCom.dot(n);
+      out.heading = line_heading - std::clamp(1.0 * predicted, -0.8, 0.8);
     }
     const double turn = std::abs(wrap_angle(out.heading - heading));
     out.speed = turn > 1.2 ? 0.3 : out.distance < def_.near_distance ? def_.near_speed : def_.speed;

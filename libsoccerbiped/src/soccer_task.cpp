@@ -103,7 +103,9 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
       const Eigen::Vector2d b = ball.p_WBl.head<2>();
       const double ahead = (b - stance_ankle).dot(g);
       const double lateral = (b - swing_ankle).dot(n);
-      if (skill_ == SoccerSkill::kKick && !kicked_ && approach_.on_line && swing == kick_leg(approach_, s, walk) &&
+      // "auto" kicks with whichever leg is about to swing.
+      const bool kicker_swings = def_.kick.leg == "auto" || swing == kick_leg(approach_, s, walk);
+      if (skill_ == SoccerSkill::kKick && !kicked_ && approach_.on_line && kicker_swings &&
           ahead >= def_.kick.window.x() && ahead <= def_.kick.window.y() &&
           std::abs(lateral) <= def_.kick.lateral_window && ball.v_WBl.head<2>().norm() < 0.5) {
         const double distance = kick_distance_ ? *kick_distance_ : (target_W_ - b).norm();
@@ -116,19 +118,18 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
         kicks_.push_back(k);
         phase_ = TaskPhase::kKick;
       } else if (skill_ == SoccerSkill::kKick && !kicked_ && approach_.on_line && ahead > 0.0 && ahead < 4.0) {
-        // Stride adjustment: time the steps so the support foot lands with the
-        // ball in the window ahead of it, the kicking leg then swinging.
-        const Side kicker = kick_leg(approach_, s, walk);
-        const Eigen::Vector2d kick_ankle = s.joints[walk.ankle_joint(kicker)].anchor_W.head<2>();
-        const Eigen::Vector2d support_ankle = s.joints[walk.ankle_joint(other(kicker))].anchor_W.head<2>();
+        // Stride adjustment: time the steps so that a foot lands with the ball
+        // in the window ahead of it while the kicking leg is the one to swing.
+        const Side kicker = def_.kick.leg == "auto" ? swing : kick_leg(approach_, s, walk);
         const double target = 0.5 * (def_.kick.window.x() + def_.kick.window.y());
-        const bool support_swings = swing != kicker;
-        // How far the support foot must still travel, and in how many steps at least.
-        const double to_go = (b - (support_swings ? kick_ankle : support_ankle)).dot(g) - target;
-        const int min_steps = support_swings ? 1 : 2;
+        // The foot now swinging lands next; it is the support foot unless it kicks.
+        const bool lands_as_support = swing != kicker || def_.kick.leg == "auto";
+        const double to_go = ahead - target;  // from the stance ankle to where the support foot should land
+        const int min_steps = lands_as_support ? 1 : 2;
         if (to_go > 0.0) {
-          const int extra = std::max(0, static_cast<int>(std::lround((to_go / step_length_ - min_steps) / 2.0)));
-          const double steps = min_steps + 2.0 * extra;
+          const int parity = def_.kick.leg == "auto" ? 1 : 2;
+          const int extra = std::max(0, static_cast<int>(std::lround((to_go / step_length_ - min_steps) / parity)));
+          const double steps = min_steps + parity * extra;
           stride_scale_ = std::clamp(to_go / (steps * step_length_), 0.75, 1.25);
         } else {
           stride_scale_ = 0.75;
