@@ -33,6 +33,8 @@ ApproachOutput BallApproach::update(const Eigen::Vector2d& p_WCom, const Eigen::
   // before reaching it: then steer onto the line (a vector field).
   const bool behind = out.along < -0.3 - 1.2 * std::max(0.0, std::abs(out.cross) - 0.15);
   const bool facing = std::abs(wrap_angle(heading - line_heading)) < 0.7;
+  out.heading_error = wrap_angle(heading - line_heading);
+  out.aligned = out.along < -0.05 && std::abs(out.cross) < tolerance && facing;
   if (behind) {
     out.on_line = std::abs(out.cross) < tolerance && facing && std::abs(v_WCom.dot(n)) < 0.4;
     if (out.on_line) {

@@ -265,7 +265,9 @@ void ScenarioRun::step() {
     // The kick: contact, launch, rest.
     if (task_ && task_->skill() == SoccerSkill::kKick && !task_->kicks().empty()) {
       const KickRecord& k = task_->kicks().back();
-      if (task_->kicked() && !kick_contact_time_ && k.contact_time) {
+      if (task_->kicked() && task_->kicks().size() > kicks_recorded_ && k.contact_time) {
+        kicks_recorded_ = task_->kicks().size();
+        ball_rest_time_.reset();
         kick_contact_time_ = *k.contact_time;
         r_.kick.emplace();
         r_.kick->time = *k.contact_time;
@@ -274,6 +276,7 @@ void ScenarioRun::step() {
         r_.kick->strike_point = k.strike;
         r_.kick->contact_offset = k.contact_offset;
         r_.kick->commanded_distance = sc_.kick_distance;
+        r_.kick->attempt = static_cast<int>(kicks_recorded_);
       }
       if (kick_contact_time_ && r_.kick) {
         if (now <= *kick_contact_time_ + 0.1) {
@@ -330,7 +333,7 @@ void ScenarioRun::step() {
   if (task_ && !end_time_) {
     if (task_->skill() == SoccerSkill::kDribble && r_.goal && r_.goal->scored) end_time_ = now + 1.0;
     if (task_->skill() == SoccerSkill::kKick && kick_contact_time_) {
-      const bool decided = (r_.goal && r_.goal->crossing) || ball_rest_time_;
+      const bool decided = (r_.goal && r_.goal->crossing) || (ball_rest_time_ && !task_->may_kick_again());
       if (decided) end_time_ = std::max(now, *kick_contact_time_ + sc_.linger);
     }
   }

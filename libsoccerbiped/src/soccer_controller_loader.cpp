@@ -115,6 +115,13 @@ void read_kick(const JsonNode& n, KickDef* k) {
     k->post_kick_steps = v.integer();
     if (k->post_kick_steps < 0) v.fail("must be >= 0");
   }
+  if (n.has("attempts")) {
+    const JsonNode v = n.at("attempts");
+    k->attempts = v.integer();
+    if (k->attempts < 1) v.fail("must be >= 1");
+  }
+  positive(n, "max_cross_error", &k->max_cross_error);
+  positive(n, "max_heading_error", &k->max_heading_error);
   if (n.has("strength_by_distance")) {
     const JsonNode t = n.at("strength_by_distance");
     const std::size_t count = t.array_size();

@@ -89,6 +89,11 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
       }
     } else if (phase_ == TaskPhase::kRecover) {
       if (--recover_steps_left_ <= 0) phase_ = TaskPhase::kDone;
+    } else if (phase_ == TaskPhase::kDone && may_kick_again() && ball.v_WBl.head<2>().norm() < 0.2) {
+      // The ball stopped short: go and kick it again.
+      kicked_ = false;
+      done_heading_.reset();
+      phase_ = TaskPhase::kApproach;
     }
     stride_scale_ = 1.0;
     const Eigen::Vector2d stance_ankle_now = s.joints[walk.ankle_joint(walk.stance())].anchor_W.head<2>();
@@ -105,7 +110,9 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
       const double lateral = (b - swing_ankle).dot(n);
       // "auto" kicks with whichever leg is about to swing.
       const bool kicker_swings = def_.kick.leg == "auto" || swing == kick_leg(approach_, s, walk);
-      if (skill_ == SoccerSkill::kKick && !kicked_ && approach_.on_line && kicker_swings &&
+      const bool well_aligned = approach_.aligned && std::abs(approach_.cross) < def_.kick.max_cross_error &&
+                                std::abs(approach_.heading_error) < def_.kick.max_heading_error;
+      if (skill_ == SoccerSkill::kKick && !kicked_ && !finished_ && well_aligned && kicker_swings &&
           ahead >= def_.kick.window.x() && ahead <= def_.kick.window.y() &&
           std::abs(lateral) <= def_.kick.lateral_window && ball.v_WBl.head<2>().norm() < 0.5) {
         const double distance = kick_distance_ ? *kick_distance_ : (target_W_ - b).norm();
@@ -117,7 +124,8 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
                                        def_.kick.strike_offset_per_rad, def_.kick.max_strike_offset);
         kicks_.push_back(k);
         phase_ = TaskPhase::kKick;
-      } else if (skill_ == SoccerSkill::kKick && !kicked_ && approach_.on_line && ahead > 0.0 && ahead < 4.0) {
+      } else if (skill_ == SoccerSkill::kKick && !kicked_ && !finished_ && approach_.aligned && ahead > 0.0 &&
+                 ahead < 4.0) {
         // Stride adjustment: time the steps so that a foot lands with the ball
         // in the window ahead of it while the kicking leg is the one to swing.
         const Side kicker = def_.kick.leg == "auto" ? swing : kick_leg(approach_, s, walk);
@@ -164,7 +172,7 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
 
   // Task transitions outside kicks.
   if (skill_ == SoccerSkill::kDribble && phase_ != TaskPhase::kDone) {
-    const bool close = approach_.on_line && approach_.distance < def_.dribble.lost_distance;
+    const bool close = approach_.aligned && approach_.distance < def_.dribble.lost_distance;
     if (phase_ == TaskPhase::kApproach && close) phase_ = TaskPhase::kDribble;
     if (phase_ == TaskPhase::kDribble && !close) {
       phase_ = TaskPhase::kApproach;

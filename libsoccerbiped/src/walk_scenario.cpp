@@ -96,7 +96,8 @@ std::string report_to_json(const ScenarioReport& r) {
                  {"launch_direction", k.launch_direction},
                  {"rest_distance", opt(k.rest_distance)},
                  {"commanded_distance", opt(k.commanded_distance)},
-                 {"walking_after", k.walking_after}};
+                 {"walking_after", k.walking_after},
+                 {"attempt", k.attempt}};
   } else {
     j["kick"] = nullptr;
   }

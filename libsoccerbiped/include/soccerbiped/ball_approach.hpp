@@ -20,7 +20,10 @@ struct ApproachOutput {
   double heading = 0.0;        ///< [rad], W
   double speed = 0.0;          ///< forward [m/s]
   double lateral_speed = 0.0;  ///< sideways, character frame, + left [m/s]
-  bool on_line = false;        ///< behind the ball and within tolerance of the lane
+  bool on_line = false;        ///< behind the ball and within tolerance of the lane (side-stepping)
+  /// Behind the ball, near the lane and facing along the line: a kick or tap may start.
+  bool aligned = false;
+  double heading_error = 0.0;  ///< pelvis heading minus the line's [rad]
   double along = 0.0;          ///< COM along the line from the aim ball position (< 0 behind) [m]
   double cross = 0.0;          ///< COM cross-track error from the lane (+ = left of it) [m]
   double distance = 0.0;       ///< COM to the ball, horizontal [m]

@@ -82,6 +82,7 @@ class ScenarioRun {
   double last_touch_time_ = -1.0;
   bool ball_touching_ = false;
   std::optional<double> kick_contact_time_;
+  std::size_t kicks_recorded_ = 0;
   std::optional<double> ball_rest_time_;
   double ball_speed_sum_start_ = 0.0;
   std::vector<Push> live_pushes_;

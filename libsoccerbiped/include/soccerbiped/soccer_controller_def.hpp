@@ -80,6 +80,10 @@ struct KickDef {
   /// After the ball leaves the foot: plain walking targets with these gains until touch-down.
   PdGains post_hip{800.0, 60.0}, post_knee{600.0, 40.0};
   int post_kick_steps = 3;         ///< walking steps counted as recovery
+  /// Kicks allowed: a ball that stops short of the goal is approached and kicked again.
+  int attempts = 3;
+  /// The kick starts only this well aligned: |cross-track error| [m] and |heading error| [rad].
+  double max_cross_error = 0.2, max_heading_error = 0.35;
   /// Commanded distance [m] → strength in [0, 1.5] scaling the bumps; a table, linear between points.
   std::vector<Eigen::Vector2d> strength_by_distance{{5.0, 0.5}, {11.0, 1.0}, {20.0, 1.2}};
 };

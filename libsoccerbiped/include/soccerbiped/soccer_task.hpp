@@ -48,8 +48,15 @@ class SoccerTask {
   /// (read for stance, phase, steps and its gains).
   WalkCommand update(const CharacterState& character, const BallState& ball, const WalkController& walk);
 
-  /// After a goal (or when the task is over otherwise): keep walking ahead.
-  void finish() { phase_ = TaskPhase::kDone; }
+  /// After a goal (or when the task is over otherwise): keep walking ahead, no more kicks.
+  void finish() {
+    phase_ = TaskPhase::kDone;
+    finished_ = true;
+  }
+  /// A kick that left the ball short may still be followed by another.
+  bool may_kick_again() const {
+    return skill_ == SoccerSkill::kKick && !finished_ && static_cast<int>(kicks_.size()) < def_.kick.attempts;
+  }
 
   TaskPhase phase() const { return phase_; }
   SoccerSkill skill() const { return skill_; }
@@ -87,6 +94,7 @@ class SoccerTask {
   double boost_until_ = -1.0;
   bool touching_ = false;
   bool kicked_ = false;
+  bool finished_ = false;
   int re_approaches_ = 0;
   int taps_ = 0;
   std::optional<double> done_heading_;

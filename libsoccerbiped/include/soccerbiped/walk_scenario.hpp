@@ -136,6 +136,7 @@ struct KickReport {
   std::optional<double> rest_distance;  ///< kick point to where the ball came to rest [m]
   std::optional<double> commanded_distance;  ///< [m]
   bool walking_after = false; ///< no fall in the linger time after the kick
+  int attempt = 1;            ///< which kick this is (a ball left short is kicked again)
 };
 
 struct Footstep {
