@@ -49,7 +49,7 @@ ApproachOutput BallApproach::update(const Eigen::Vector2d& p_WCom, const Eigen::
       // Aim by where the cross-track error is heading (the walk turns at a
       // bounded rate: without the look-ahead it overshoots the line).
       const double predicted = out.cross + 1.2 * v_WCom.dot(n);
-      out.heading = line_heading - std::clamp(1.0 * predicted, -0.8, 0.8);
+      out.heading = line_heading - std::clamp(0.7 * predicted, -0.8, 0.8);
     }
     const double turn = std::abs(wrap_angle(out.heading - heading));
     out.speed = turn > 1.2 ? 0.3 : out.distance < def_.near_distance ? def_.near_speed : def_.speed;
