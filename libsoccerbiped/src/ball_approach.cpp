@@ -28,6 +28,33 @@ ApproachOutput BallApproach::update(const Eigen::Vector2d& p_WCom, const Eigen::
   out.distance = (p_WCom - p_WBall).norm();
   const double line_heading = std::atan2(g.y(), g.x());
 
+  if (def_.mode == "pursuit") {
+    // Angle between "walker → ball" and the line: 0 when the walker is right behind.
+    const Eigen::Vector2d to_ball = out.aim_ball_W - p_WCom;
+    const double alpha = wrap_angle(std::atan2(to_ball.y(), to_ball.x()) - line_heading);
+    const double side = rel.dot(n) >= 0.0 ? 1.0 : -1.0;
+    const double back = std::min(0.25 + 0.6 * std::abs(alpha), 1.2);
+    const double out_side = def_.side_clearance * std::clamp(std::abs(alpha) - 0.6, 0.0, 1.0);
+    const Eigen::Vector2d p = out.aim_ball_W - back * g + (side * out_side + lane_offset) * n;
+    const Eigen::Vector2d to = p - p_WCom;
+    out.heading = to.norm() > 0.25 ? std::atan2(to.y(), to.x()) : line_heading;
+    out.heading_error = wrap_angle(heading - line_heading);
+    out.aligned = std::abs(alpha) < 0.35 && std::abs(out.heading_error) < 0.6;
+    out.on_line = out.aligned;
+    const double turn = std::abs(wrap_angle(out.heading - heading));
+    out.speed = turn > 1.2 ? 0.3 : out.distance < def_.near_distance ? def_.near_speed : def_.speed;
+    return out;
+  }
+  // Close to the ball, behind it and off the lane: stop and side-step square to the line.
+  if (out.distance < def_.stop_distance && out.along < -0.15 && std::abs(out.cross) > def_.stop_cross_error &&
+      std::abs(out.cross) < 1.2) {
+    out.heading = line_heading;
+    out.heading_error = wrap_angle(heading - line_heading);
+    out.speed = 0.0;
+    out.lateral_speed = std::clamp(-def_.lateral_gain * out.cross - def_.lateral_damping * v_WCom.dot(n),
+                                   -def_.stop_lateral_speed, def_.stop_lateral_speed);
+    return out;
+  }
   const double tolerance = def_.on_line_tolerance + 0.3 * std::max(0.0, -out.along);
   // Behind the ball far enough for the cross-track error left to be closed
   // before reaching it: then steer onto the line (a vector field).

@@ -48,6 +48,12 @@ void gains(const JsonNode& n, const char* key, PdGains* out) {
 
 void read_approach(const JsonNode& n, ApproachDef* a) {
   n.require_object();
+  if (n.has("mode")) {
+    const JsonNode v = n.at("mode");
+    a->mode = v.string();
+    if (a->mode != "line" && a->mode != "pursuit")
+      v.fail(fmt::format("expected \"line\" or \"pursuit\", got \"{}\"", a->mode));
+  }
   positive(n, "speed", &a->speed);
   positive(n, "near_speed", &a->near_speed);
   non_negative(n, "near_distance", &a->near_distance);
@@ -61,6 +67,9 @@ void read_approach(const JsonNode& n, ApproachDef* a) {
   non_negative(n, "heading_gain", &a->heading_gain);
   non_negative(n, "max_heading_offset", &a->max_heading_offset);
   positive(n, "intercept_speed", &a->intercept_speed);
+  non_negative(n, "stop_distance", &a->stop_distance);
+  positive(n, "stop_cross_error", &a->stop_cross_error);
+  non_negative(n, "stop_lateral_speed", &a->stop_lateral_speed);
   if (a->speed > 3.0) n.at("speed").fail(fmt::format("must be <= 3 m/s, got {}", a->speed));
 }
 
@@ -68,6 +77,8 @@ void read_dribble(const JsonNode& n, DribbleDef* d) {
   n.require_object();
   positive(n, "speed", &d->speed);
   if (n.has("tap")) d->tap = n.at("tap").boolean();
+  if (n.has("kick_taps")) d->kick_taps = n.at("kick_taps").boolean();
+  non_negative(n, "tap_strength", &d->tap_strength);
   range(n, "tap_window", &d->tap_window);
   positive(n, "tap_lateral_window", &d->tap_lateral_window);
   positive(n, "tap_duration_scale", &d->tap_duration_scale);

@@ -73,6 +73,8 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
   const Eigen::Vector2d n(-g.y(), g.x());
   const Side swing = walk.swing_side();
 
+  // Kicks, and the dribble's taps when they are gentle kicks.
+  const bool striker = skill_ == SoccerSkill::kKick || (skill_ == SoccerSkill::kDribble && def_.dribble.kick_taps);
   // Touch-down: the step that just began may become a kick or a tap.
   if (walk.steps_taken() != last_steps_) {
     const bool first = last_steps_ < 0;
@@ -80,7 +82,10 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
     tap_this_step_ = false;
     if (kick_.active()) {
       kick_.end();
-      if (kicked_) {
+      if (kicked_ && skill_ == SoccerSkill::kDribble) {
+        kicked_ = false;  // a tap: follow the ball and tap again
+        phase_ = TaskPhase::kDribble;
+      } else if (kicked_) {
         phase_ = TaskPhase::kRecover;
         recover_steps_left_ = def_.kick.post_kick_steps;
         done_heading_ = walk.heading_reference();
@@ -112,11 +117,13 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
       const bool kicker_swings = def_.kick.leg == "auto" || swing == kick_leg(approach_, s, walk);
       const bool well_aligned = approach_.aligned && std::abs(approach_.cross) < def_.kick.max_cross_error &&
                                 std::abs(approach_.heading_error) < def_.kick.max_heading_error;
-      if (skill_ == SoccerSkill::kKick && !kicked_ && !finished_ && well_aligned && kicker_swings &&
+      if (striker && !kicked_ && !finished_ && well_aligned && kicker_swings &&
           ahead >= def_.kick.window.x() && ahead <= def_.kick.window.y() &&
           std::abs(lateral) <= def_.kick.lateral_window && ball.v_WBl.head<2>().norm() < 0.5) {
         const double distance = kick_distance_ ? *kick_distance_ : (target_W_ - b).norm();
-        kick_.begin(kick_strength_for_distance(def_.kick, distance));
+        kick_.begin(skill_ == SoccerSkill::kKick ? kick_strength_for_distance(def_.kick, distance)
+                                                 : def_.dribble.tap_strength);
+        if (skill_ == SoccerSkill::kDribble) ++taps_;
         KickRecord k;
         k.start_time = t;
         k.leg = swing;
@@ -124,7 +131,7 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
                                        def_.kick.strike_offset_per_rad, def_.kick.max_strike_offset);
         kicks_.push_back(k);
         phase_ = TaskPhase::kKick;
-      } else if (skill_ == SoccerSkill::kKick && !kicked_ && !finished_ && approach_.aligned && ahead > 0.0 &&
+      } else if (striker && !kicked_ && !finished_ && approach_.aligned && ahead > 0.0 &&
                  ahead < 4.0) {
         // Stride adjustment: time the steps so that a foot lands with the ball
         // in the window ahead of it while the kicking leg is the one to swing.

@@ -15,6 +15,11 @@ namespace soccerbiped {
 
 /// Walking to a point behind the ball on the line ball → target, then along it.
 struct ApproachDef {
+  /// "line": reach the line behind the ball, then follow it side-stepping (the
+  /// kick's run-up). "pursuit": head for a point behind the ball that moves
+  /// farther back and out the more the walker is off the line (the dribble:
+  /// it keeps walking through the ball toward the goal).
+  std::string mode = "line";
   double speed = 0.9;              ///< walking speed far from the ball [m/s]
   double near_speed = 0.7;         ///< speed within near_distance of the ball [m/s]
   double near_distance = 1.5;      ///< [m]
@@ -33,6 +38,12 @@ struct ApproachDef {
   double heading_gain = 0.8;       ///< heading offset per metre of cross-track error [rad/m]
   double max_heading_offset = 0.4; ///< [rad]
   double intercept_speed = 0.8;    ///< walker speed assumed when predicting a rolling ball [m/s]
+  /// Within this distance of the ball and off the lane by more than
+  /// stop_cross_error [m], walk on the spot, face along the line and side-step
+  /// (0: never): a walker that turns no tighter than ~1 m cannot loop round a ball at its feet.
+  double stop_distance = 0.0;
+  double stop_cross_error = 0.2;
+  double stop_lateral_speed = 0.5;  ///< [m/s]
 };
 
 /// Dribbling: walking through the ball along the line toward the goal.
@@ -42,6 +53,11 @@ struct DribbleDef {
   /// along the line. Armed at touch-down when the ball is this far ahead of
   /// the new stance ankle [m] and within lateral_window of the swing foot's lane.
   bool tap = true;
+  /// Taps are gentle kicks: the kick step of the "kick" section at this
+  /// strength, aimed at the goal, started with the kick's alignment gate and
+  /// stride adjustment. Off: taps only shorten and aim the walking swing.
+  bool kick_taps = true;
+  double tap_strength = 0.3;
   Eigen::Vector2d tap_window{0.1, 0.4};
   double tap_lateral_window = 0.12;  ///< [m]
   double tap_duration_scale = 0.95;
