@@ -15,7 +15,8 @@ add_executable(soccerbiped_unit_tests
   unit/test_leg_ik.cpp
   unit/test_pd_servo.cpp
   unit/test_registry.cpp
-  unit/test_run_plot.cpp)
+  unit/test_run_plot.cpp
+  unit/test_soccer.cpp)
 target_link_libraries(soccerbiped_unit_tests PRIVATE soccerbiped_test_main SoccerBiped::core
   nlohmann_json::nlohmann_json)
 target_compile_definitions(soccerbiped_unit_tests PRIVATE
@@ -35,7 +36,7 @@ target_link_libraries(soccerbiped_contract_tests PRIVATE soccerbiped_test_main s
 catch_discover_tests(soccerbiped_contract_tests TEST_PREFIX "contract: " PROPERTIES LABELS contract)
 
 # ---- scenario tests: the real controllers for seconds to minutes -----------
-add_executable(soccerbiped_scenario_tests scenario/test_walk_scenarios.cpp)
+add_executable(soccerbiped_scenario_tests scenario/test_walk_scenarios.cpp scenario/test_soccer_scenarios.cpp)
 target_link_libraries(soccerbiped_scenario_tests PRIVATE soccerbiped_test_main soccerbiped_test_support)
 catch_discover_tests(soccerbiped_scenario_tests TEST_PREFIX "scenario: " PROPERTIES LABELS scenario)
 
@@ -78,5 +79,18 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
   sb_cli_test("walk: unwritable svg" ${_w} 2 "--svg: /no/such/dir/p.svg: cannot open file for writing"
     --svg /no/such/dir/p.svg --duration 0.1)
   sb_cli_test("walk: a short walk succeeds" ${_w} 0 "success" --duration 1)
+  set(_k soccerbiped-kick)
+  set(_d soccerbiped-dribble)
+  sb_cli_test("kick: ball inside the biped" ${_k} 2 "--ball: the ball at \\(0.1, 0\\) is inside the biped" --ball 0.1,0)
+  sb_cli_test("kick: ball inside the goal" ${_k} 2 "--ball: the ball at \\(5, 0\\) is inside or on the goal mouth"
+    --ball 5,0 --goal 5.05,0)
+  sb_cli_test("kick: goal of zero width" ${_k} 2 "--goal-width: must be > 0, got 0" --goal-width 0)
+  sb_cli_test("kick: NaN ball coordinates" ${_k} 2 "--ball: coordinates must be finite numbers" --ball nan,0)
+  sb_cli_test("kick: distance without a target" ${_k} 2 "--distance: needs --target" --distance 10)
+  sb_cli_test("kick: ball with three numbers" ${_k} 2 "--ball: 1,2,3: expected X,Y or X,Y,VX,VY, got 3 numbers" --ball 1,2,3)
+  sb_cli_test("kick: invalid skill file" ${_k} 2 "bad_kick.json: /kick/window: lower 0.5 >= upper 0.1"
+    --controller ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_kick.json)
+  sb_cli_test("dribble: NaN goal" ${_d} 2 "--goal: " --goal 20,nan)
+  sb_cli_test("dribble: ball inside the biped" ${_d} 2 "is inside the biped" --ball 0,0.2)
 endif()
 add_subdirectory(benchmarks)

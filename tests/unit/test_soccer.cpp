@@ -1,0 +1,230 @@
+// The soccer pieces of the core without an engine: the goal and its judge,
+// rolling-ball prediction, the strike point, the kick step's shaping, the
+// approach law and the skill files' validation.
+
+#include <cmath>
+
+#include <catch2/catch.hpp>
+
+#include "soccerbiped/ball_approach.hpp"
+#include "soccerbiped/ball_prediction.hpp"
+#include "soccerbiped/data_error.hpp"
+#include "soccerbiped/goal.hpp"
+#include "soccerbiped/kick_step.hpp"
+#include "soccerbiped/soccer_controller_loader.hpp"
+#include "soccerbiped/strike_aim.hpp"
+
+using namespace soccerbiped;
+using Catch::Matchers::Contains;
+using Catch::Matchers::Equals;
+
+namespace {
+
+// A goal at x = 10 facing a ball at the origin: its mouth spans y in ±width/2.
+Goal goal_at_ten(double width = 7.32) {
+  GoalDef def;
+  def.center_W = Eigen::Vector2d(10.0, 0.0);
+  def.width = width;
+  return Goal(def, Eigen::Vector2d::Zero());
+}
+
+std::string error_of(const std::string& json) {
+  try {
+    parse_soccer_controller(json, "kick.json");
+  } catch (const DataError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST_CASE("a goal faces its release point; posts and bar sit at the mouth's edges") {
+  const Goal goal = goal_at_ten();
+  CHECK(goal.normal_W().isApprox(Eigen::Vector2d(-1.0, 0.0)));
+  CHECK(goal.line_W().isApprox(Eigen::Vector2d(0.0, 1.0)));  // left, seen from the field
+  const std::vector<StaticBox> boxes = goal.colliders();
+  REQUIRE(boxes.size() == 3);
+  // Posts: centred 3.66 + 0.06 m either side, up to the bar's top at 2.44 + 0.12 m.
+  CHECK(std::abs(boxes[0].center_W.y()) == Approx(3.72));
+  CHECK(std::abs(boxes[1].center_W.y()) == Approx(3.72));
+  CHECK(boxes[0].center_W.y() * boxes[1].center_W.y() < 0.0);
+  CHECK(boxes[0].center_W.z() + boxes[0].half_extents.z() == Approx(2.56));
+  CHECK(boxes[2].center_W.z() == Approx(2.5));  // the bar's underside at 2.44 m
+  CHECK(boxes[2].half_extents.y() == Approx(3.66));
+}
+
+TEST_CASE("the goal judge scores a crossing between the posts and under the bar only") {
+  const Goal goal = goal_at_ten();
+  SECTION("in the mouth") {
+    GoalJudge judge(goal);
+    CHECK_FALSE(judge.update(0.0, Eigen::Vector3d(9.9, 1.0, 0.11)));
+    const auto c = judge.update(0.01, Eigen::Vector3d(10.1, 1.2, 0.11));
+    REQUIRE(c);
+    CHECK(c->scored);
+    CHECK(c->along == Approx(1.1));  // halfway along the step's segment
+    CHECK(c->p_W.x() == Approx(10.0));
+    REQUIRE(judge.goal());
+  }
+  SECTION("wide of the post") {
+    GoalJudge judge(goal);
+    judge.update(0.0, Eigen::Vector3d(9.9, -3.8, 0.11));
+    const auto c = judge.update(0.01, Eigen::Vector3d(10.1, -3.8, 0.11));
+    REQUIRE(c);
+    CHECK_FALSE(c->scored);
+    CHECK_FALSE(judge.goal());
+  }
+  SECTION("over the bar") {
+    GoalJudge judge(goal);
+    judge.update(0.0, Eigen::Vector3d(9.9, 0.0, 2.6));
+    const auto c = judge.update(0.01, Eigen::Vector3d(10.1, 0.0, 2.6));
+    REQUIRE(c);
+    CHECK_FALSE(c->scored);
+  }
+  SECTION("from behind the goal") {
+    GoalJudge judge(goal);
+    judge.update(0.0, Eigen::Vector3d(10.1, 0.0, 0.11));
+    CHECK_FALSE(judge.update(0.01, Eigen::Vector3d(9.9, 0.0, 0.11)));
+  }
+}
+
+TEST_CASE("an impossible goal is bad input") {
+  GoalDef def;
+  def.width = 0.0;
+  CHECK_THROWS_WITH(Goal(def, Eigen::Vector2d::Zero()), Contains("goal: width: must be > 0"));
+  def.width = 7.32;
+  def.center_W = Eigen::Vector2d(std::nan(""), 0.0);
+  CHECK_THROWS_WITH(Goal(def, Eigen::Vector2d::Zero()), Contains("must be finite"));
+  def.center_W = Eigen::Vector2d(3.0, 4.0);
+  CHECK_THROWS_WITH(Goal(def, Eigen::Vector2d(3.0, 4.0)), Contains("cannot face a point at its own centre"));
+}
+
+TEST_CASE("a rolling ball decelerates at 0.6 rho g / r and stops where v^2/2a says") {
+  BallParams p;
+  const double a = rolling_deceleration(p);
+  CHECK(a == Approx(0.6 * 0.01 * 9.8 / 0.11));  // 0.5345 m/s²
+  const Eigen::Vector2d v(3.0, 4.0);             // 5 m/s
+  const double stop = rolling_stop_distance(5.0, p);
+  CHECK(stop == Approx(25.0 / (2.0 * a)));
+  // Long after it stopped, the prediction stays where it came to rest.
+  const Eigen::Vector2d rest = predict_rolling_ball(Eigen::Vector2d::Zero(), v, p, 100.0);
+  CHECK(rest.norm() == Approx(stop));
+  CHECK(rest.normalized().isApprox(v.normalized()));
+  // After 1 s: 5 − a/2 metres.
+  CHECK(predict_rolling_ball(Eigen::Vector2d::Zero(), v, p, 1.0).norm() == Approx(5.0 - 0.5 * a));
+}
+
+TEST_CASE("intercepting a ball: at rest it is where it lies; rolling away it is met farther on") {
+  BallParams p;
+  const Intercept still = intercept_rolling_ball(Eigen::Vector2d(4.0, 0.0), Eigen::Vector2d::Zero(), p,
+                                                 Eigen::Vector2d::Zero(), 1.0);
+  CHECK(still.time == Approx(4.0).margin(0.05));
+  CHECK(still.p_W.isApprox(Eigen::Vector2d(4.0, 0.0)));
+  const Intercept away = intercept_rolling_ball(Eigen::Vector2d(2.0, 0.0), Eigen::Vector2d(1.0, 0.0), p,
+                                                Eigen::Vector2d::Zero(), 1.0);
+  CHECK(away.p_W.x() > 2.5);
+  // The walker covers the distance in the time found (to the search's 0.05 s).
+  CHECK(away.p_W.norm() <= 1.0 * away.time + 1e-9);
+  CHECK(away.p_W.norm() > 1.0 * (away.time - 0.05));
+}
+
+TEST_CASE("strike the ball's right side to send it left, within the offset limit") {
+  const Eigen::Vector2d ball(0.0, 0.0);
+  // Straight: strike the centre, the contact point right behind the ball.
+  const StrikePoint straight = choose_strike_point(ball, 0.11, 0.0, Eigen::Vector2d(10.0, 0.0), 0.18, 0.04);
+  CHECK(straight.offset == Approx(0.0).margin(1e-12));
+  CHECK(straight.p_W.isApprox(Eigen::Vector2d(-0.11, 0.0)));
+  // Target 0.1 rad to the left of the foot's path: strike 1.8 cm right of centre.
+  const StrikePoint left =
+      choose_strike_point(ball, 0.11, 0.0, Eigen::Vector2d(10.0 * std::cos(0.1), 10.0 * std::sin(0.1)), 0.18, 0.04);
+  CHECK(left.offset == Approx(-0.018));
+  CHECK(left.p_W.y() < 0.0);
+  // Far off: the limit.
+  CHECK(choose_strike_point(ball, 0.11, 0.0, Eigen::Vector2d(0.0, -10.0), 0.18, 0.04).offset == Approx(0.04));
+}
+
+TEST_CASE("kick strength follows the distance table, held at its ends") {
+  KickDef def;
+  def.strength_by_distance = {{5.0, 0.5}, {11.0, 1.0}, {20.0, 1.2}};
+  CHECK(kick_strength_for_distance(def, 2.0) == Approx(0.5));
+  CHECK(kick_strength_for_distance(def, 8.0) == Approx(0.75));
+  CHECK(kick_strength_for_distance(def, 15.5) == Approx(1.1));
+  CHECK(kick_strength_for_distance(def, 30.0) == Approx(1.2));
+}
+
+TEST_CASE("the kick step flexes hip and knee, snaps the knee, aims, then holds the follow-through") {
+  KickDef def;
+  KickStep kick(def);
+  kick.begin(1.0);
+  const SwingAdjust at_hip_peak = kick.adjust(def.hip_bump_phase, 0.0);
+  CHECK(at_hip_peak.hip_pitch == Approx(def.hip_bump));
+  CHECK(at_hip_peak.wait_for_touchdown);
+  CHECK(at_hip_peak.torso_without_load);
+  CHECK(at_hip_peak.duration_scale == Approx(def.duration_scale));
+  const SwingAdjust early = kick.adjust(def.knee_bump_phase, 0.0);
+  CHECK(early.knee == Approx(def.knee_bump));
+  CHECK_FALSE(early.knee_max);  // before the snap
+  REQUIRE(at_hip_peak.knee_max);
+  CHECK(*at_hip_peak.knee_max == Approx(def.knee_snap_max));
+  // Aim: 4 rad/m of lateral error, limited.
+  CHECK(kick.adjust(0.3, 0.02).hip_roll == Approx(0.08));
+  CHECK(kick.adjust(0.3, -1.0).hip_roll == Approx(-def.aim_limit));
+  // Half strength halves the bumps.
+  kick.begin(0.5);
+  CHECK(kick.adjust(def.hip_bump_phase, 0.0).hip_pitch == Approx(0.5 * def.hip_bump));
+  // Contact, then release: the follow-through holds walking targets with the boosted gains.
+  CHECK_FALSE(kick.observe_contact(false));
+  CHECK_FALSE(kick.observe_contact(true));
+  CHECK(kick.stage() == KickStep::Stage::kContact);
+  CHECK(kick.observe_contact(false));
+  const SwingAdjust follow = kick.adjust(0.8, 0.05);
+  CHECK(follow.hip_pitch == 0.0);
+  CHECK(follow.hip_roll == 0.0);
+  REQUIRE(follow.hip_gains);
+  CHECK(follow.hip_gains->kp == Approx(def.post_hip.kp));
+  REQUIRE(follow.knee_gains);
+  CHECK(follow.knee_gains->kd == Approx(def.post_knee.kd));
+}
+
+TEST_CASE("the approach: behind the ball on its line, walk on; off it, side-step back; ahead, go round") {
+  ApproachDef def;
+  const BallApproach approach(def, BallParams{});
+  const Eigen::Vector2d ball(3.0, 0.0), target(14.0, 0.0), still(0.0, 0.0);
+  const ApproachOutput on = approach.update(Eigen::Vector2d(1.0, 0.0), still, 0.0, ball, still, target, 0.0);
+  CHECK(on.on_line);
+  CHECK(on.aligned);
+  CHECK(on.along == Approx(-2.0));
+  CHECK(on.heading == Approx(0.0).margin(1e-12));
+  CHECK(on.lateral_speed == Approx(0.0).margin(1e-12));
+  CHECK(on.speed == Approx(def.speed));
+  // 10 cm left of the lane: step right (and turn a little right).
+  const ApproachOutput left = approach.update(Eigen::Vector2d(1.0, 0.1), still, 0.0, ball, still, target, 0.0);
+  CHECK(left.on_line);
+  CHECK(left.cross == Approx(0.1));
+  CHECK(left.lateral_speed < 0.0);
+  CHECK(left.heading < 0.0);
+  // The lane offset moves the lane, not the walker: then it is on the lane.
+  const ApproachOutput lane = approach.update(Eigen::Vector2d(1.0, 0.1), still, 0.0, ball, still, target, 0.1);
+  CHECK(lane.cross == Approx(0.0).margin(1e-12));
+  // Ahead of the ball, facing the goal: not aligned; it heads back past the ball's side.
+  const ApproachOutput ahead = approach.update(Eigen::Vector2d(4.0, 0.2), still, 0.0, ball, still, target, 0.0);
+  CHECK_FALSE(ahead.aligned);
+  CHECK(std::abs(ahead.heading) > 1.5);
+}
+
+TEST_CASE("skill files: the built-in ones load; bad values name file, path and reason") {
+  const SoccerControllerDef kick = default_kick_controller();
+  CHECK(kick.name == "kick");
+  CHECK(kick.kick.attempts >= 1);
+  CHECK(default_dribble_controller().dribble.kick_taps);
+  CHECK_THAT(error_of(R"({"schema": "soccerbiped.soccer/1", "kick": {"leg": "middle"}})"),
+             Equals("kick.json: /kick/leg: expected \"left\", \"right\" or \"auto\", got \"middle\""));
+  CHECK_THAT(error_of(R"({"schema": "soccerbiped.soccer/1", "kick": {"window": [0.5, 0.1]}})"),
+             Equals("kick.json: /kick/window: lower 0.5 >= upper 0.1"));
+  CHECK_THAT(error_of(R"({"schema": "soccerbiped.soccer/1", "approach": {"speed": -1}})"),
+             Contains("kick.json: /approach/speed: "));
+  CHECK_THAT(error_of(R"({"schema": "soccerbiped.walk/1"})"), Contains("kick.json: /schema: expected"));
+  CHECK_THAT(error_of(R"({"schema": "soccerbiped.soccer/1",
+                          "kick": {"strength_by_distance": [[10, 1.0], [5, 0.5]]}})"),
+             Equals("kick.json: /kick/strength_by_distance/1: distances must increase"));
+}
