@@ -15,3 +15,11 @@ foreach(_skill dribble kick)
   target_link_libraries(soccerbiped-${_skill} PRIVATE soccerbiped_example_common)
   install(TARGETS soccerbiped-${_skill} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endforeach()
+
+if(SOCCERBIPED_BUILD_VIEWER)
+  if(NOT (glfw3_FOUND AND OPENGL_FOUND AND PNG_FOUND))
+    message(FATAL_ERROR "SOCCERBIPED_BUILD_VIEWER is ON but GLFW, OpenGL or libpng is missing: "
+      "install libglfw3-dev libgl-dev libpng-dev (Debian), or configure with -DSOCCERBIPED_BUILD_VIEWER=OFF")
+  endif()
+  add_subdirectory(viewer)
+endif()

@@ -79,4 +79,49 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
     --svg /no/such/dir/p.svg --duration 0.1)
   sb_cli_test("walk: a short walk succeeds" ${_w} 0 "success" --duration 1)
 endif()
+
+# ---- the viewer: bad input (no display needed), then screenshots under Xvfb --
+if(TARGET soccerbiped-view)
+  set(_v soccerbiped-view)
+  sb_cli_test("view: unreadable trace" ${_v} 2 "--replay: /no/such/trace.csv: cannot open file for reading"
+    --replay /no/such/trace.csv)
+  sb_cli_test("view: trace with a wrong header" ${_v} 2 "bad_trace.csv: line 1: no 'com_z' column: not a trace written by --trace"
+    --replay ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_trace.csv)
+  sb_cli_test("view: unwritable screenshot" ${_v} 2 "--screenshot: /no/such/dir/s.png: cannot open file for writing"
+    --screenshot 1 /no/such/dir/s.png)
+  # A directory inside a regular file cannot be made, not even by root.
+  sb_cli_test("view: unwritable record directory" ${_v} 2 "--record: .*bad_walk.json/frames: cannot create directory"
+    --record ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_walk.json/frames)
+  sb_cli_test("view: screenshot after the run" ${_v} 2 "--screenshot: 30: after the end of the run" --screenshot 30 x.png)
+  sb_cli_test("view: malformed camera" ${_v} 2 "--camera: 1,2,3: expected 6 comma-separated numbers" --camera 1,2,3)
+  sb_cli_test("view: walk options on a kick" ${_v} 2 "--speed: only for --scenario walk" --scenario kick --speed 1)
+
+  find_program(SB_XVFB_RUN xvfb-run)
+  if(SB_XVFB_RUN)
+    # A known state (the default walk at t = 1 s) from a fixed camera, three ways.
+    set(_shots ${CMAKE_CURRENT_BINARY_DIR}/viewer)
+    file(MAKE_DIRECTORY ${_shots})
+    set(_cam 1.6,-3.4,1.3,0.6,0,0.75)
+    set(_shot ${SB_XVFB_RUN} -a $<TARGET_FILE:${_v}> --camera ${_cam} --width 640 --height 480 --screenshot 1)
+    add_test(NAME "viewer: screenshot of the walk at 1 s" COMMAND ${_shot} ${_shots}/walk_t1.png)
+    add_test(NAME "viewer: screenshot without the ghost" COMMAND ${_shot} ${_shots}/walk_t1_no_ghost.png --ghost off)
+    add_test(NAME "viewer: screenshot without force arrows" COMMAND ${_shot} ${_shots}/walk_t1_no_forces.png --forces off)
+    foreach(_t "screenshot of the walk at 1 s" "screenshot without the ghost" "screenshot without force arrows")
+      set_tests_properties("viewer: ${_t}" PROPERTIES LABELS viewer FIXTURES_SETUP viewer_shots RESOURCE_LOCK xvfb)
+    endforeach()
+    add_executable(soccerbiped_viewer_check viewer/check_screenshot.cpp)
+    target_link_libraries(soccerbiped_viewer_check PRIVATE soccerbiped_viewer_image soccerbiped_example_common)
+    add_test(NAME "viewer: the biped's pixels fall in its projected box; ghost and forces change the image"
+      COMMAND soccerbiped_viewer_check 1 ${_cam} ${_shots}/walk_t1.png ${_shots}/walk_t1_no_ghost.png
+        ${_shots}/walk_t1_no_forces.png)
+    set_tests_properties("viewer: the biped's pixels fall in its projected box; ghost and forces change the image"
+      PROPERTIES LABELS viewer FIXTURES_REQUIRED viewer_shots)
+
+    # Headless recording and the replay of a trace.
+    add_test(NAME "viewer: record PNG frames and replay a trace" COMMAND ${CMAKE_COMMAND}
+      -DVIEW=$<TARGET_FILE:${_v}> -DXVFB_RUN=${SB_XVFB_RUN} -DWORK=${_shots}/record
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/record_and_replay.cmake)
+    set_tests_properties("viewer: record PNG frames and replay a trace" PROPERTIES LABELS viewer RESOURCE_LOCK xvfb)
+  endif()
+endif()
 add_subdirectory(benchmarks)

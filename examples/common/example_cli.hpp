@@ -34,6 +34,16 @@ struct SoccerOptions {
   std::string walk_controller;
 };
 
+/// The walk's own options (soccerbiped-walk; the viewer's --scenario walk).
+struct WalkOptions {
+  double speed = -1.0;     // set only when --speed is given
+  double heading = 0.0;
+  std::vector<std::string> turns, speeds, laterals;  // "T,RAD", "T,V", "T,V"
+  std::string fel;         // "on", "off" or "" (the controller's)
+  double gain_scale = 1.0;
+  std::string fel_load, fel_save;
+};
+
 /// Adds the shared options to `app`.
 void add_common_options(CLI::App& app, CommonOptions& o);
 
@@ -42,6 +52,13 @@ void apply_common_options(const CommonOptions& o, WalkScenario* scenario);
 
 /// Adds the soccer options; `kick` adds --target and --distance.
 void add_soccer_options(CLI::App& app, SoccerOptions& o, bool kick);
+
+/// Adds the walk options (--speed, --heading, --turn, --speed-at,
+/// --sideways-at, --fel, --gain-scale, --fel-load, --fel-save).
+void add_walk_options(CLI::App& app, WalkOptions& o);
+
+/// Fills the walk targets and learning settings; throws DataError for bad values.
+void apply_walk_options(const CLI::App& app, const WalkOptions& o, WalkScenario* s);
 
 /// Fills the soccer part of the scenario: skill, ball, goal (defaults from
 /// DESIGN.md and the issue: dribble ball 1.5 m ahead, goal 20 m beyond it;
