@@ -57,7 +57,8 @@ int main(int argc, char** argv) {
   std::string camera, ghost = "on", forces = "on", replay, vsync = "on";
   app.add_option("--width", view.width, "image width [px]")->capture_default_str();
   app.add_option("--height", view.height, "image height [px]")->capture_default_str();
-  app.add_option("--samples", view.samples, "multisampling (antialiasing) samples, 0 for none")->capture_default_str();
+  app.add_option("--samples", view.samples,
+                 "multisampling (antialiasing) samples, 0 for none (default: 4 offscreen, 0 in a window)");
   app.add_option("--camera", camera, "X,Y,Z,TX,TY,TZ: a fixed camera at X,Y,Z looking at TX,TY,TZ [m] (default: follow the biped)");
   app.add_option("--ghost", ghost, "draw the translucent target pose: on|off")->capture_default_str();
   app.add_option("--forces", forces, "draw the ground force arrows on the feet: on|off")->capture_default_str();
@@ -101,7 +102,7 @@ int main(int argc, char** argv) {
 
     if (view.width < 16 || view.height < 16 || view.width > 8192 || view.height > 8192)
       throw DataError("--width/--height", fmt::format("{}x{}", view.width, view.height), "must be 16 to 8192 pixels");
-    if (view.samples < 0 || view.samples > 16) throw DataError("--samples", "", fmt::format("must be 0 to 16, got {}", view.samples));
+    if (view.samples < -1 || view.samples > 16) throw DataError("--samples", "", fmt::format("must be 0 to 16, got {}", view.samples));
     view.ghost = on_off(ghost, "--ghost");
     view.forces = on_off(forces, "--forces");
     view.vsync = on_off(vsync, "--vsync");

@@ -318,15 +318,17 @@ void Renderer::draw_ground(const Scene& scene, const ViewCamera& camera) const {
   // Tiles around the camera target in the stripes' frame (u across the stripes).
   const Eigen::Vector2d u = scene.stripe_axis_W.normalized(), v(-u.y(), u.x());
   const Eigen::Vector2d rel = camera.target_W.head<2>() - scene.stripe_origin_W;
-  const long u0 = std::lround(rel.dot(u) / kTile), v0 = std::lround(rel.dot(v) / kTile);
+  const long u0 = std::lround(rel.dot(u) / kTile), v0 = std::lround(rel.dot(v) / (2.0 * kTile));
   const long n = static_cast<long>(kGroundHalf / kTile);
+  // Tiles, not one quad per stripe: fixed-function fog is computed per vertex
+  // from |eye z|, which is not linear across a polygon reaching behind the eye.
   glNormal3f(0, 0, 1);
   glBegin(GL_QUADS);
   for (long i = u0 - n; i < u0 + n; ++i) {
     colour((i % 2 + 2) % 2 ? palette::kFieldLight : palette::kFieldDark);
-    for (long j = v0 - n; j < v0 + n; ++j) {
-      const Eigen::Vector2d o = scene.stripe_origin_W + (i * kTile) * u + (j * kTile) * v;
-      const Eigen::Vector2d a = o, b = o + kTile * u, c = o + kTile * (u + v), d = o + kTile * v;
+    for (long j = v0 - n / 2; j < v0 + n / 2; ++j) {
+      const Eigen::Vector2d a = scene.stripe_origin_W + (i * kTile) * u + (j * 2.0 * kTile) * v;
+      const Eigen::Vector2d b = a + kTile * u, c = b + 2.0 * kTile * v, d = a + 2.0 * kTile * v;
       glVertex3d(a.x(), a.y(), 0.0);
       glVertex3d(b.x(), b.y(), 0.0);
       glVertex3d(c.x(), c.y(), 0.0);

@@ -215,16 +215,20 @@ class Interactive {
     double sim_start = source_.time();
     target_ = source_.time();
     long frames = 0;
+    double physics_s = 0.0, render_s = 0.0;  // wall time spent in each
     while (!glfwWindowShouldClose(window_.handle())) {
       const auto now = clock::now();
       const double wall_dt = std::min(0.1, std::chrono::duration<double>(now - last).count());
       last = now;
       if (!paused_ && !source_.finished()) {
         target_ += wall_dt * rate_;
+        const auto t0 = clock::now();
         source_.advance_to(target_);
+        physics_s += std::chrono::duration<double>(clock::now() - t0).count();
         // Slower than real time (a heavy frame): drop the backlog, do not spiral.
         if (source_.time() < target_ - 0.1) target_ = source_.time();
       }
+      const auto r0 = clock::now();
       scene_ = source_.scene({ghost_, forces_});
       camera_ = camera_for(o_, scene_, azimuth_, elevation_, distance_);
       render(window_, renderer_, scene_, camera_);
@@ -235,6 +239,7 @@ class Interactive {
         save_next_ = false;
       }
       window_.end_frame();
+      render_s += std::chrono::duration<double>(clock::now() - r0).count();
       ++frames;
       if (frames % 15 == 0)
         window_.set_title(fmt::format("soccerbiped-view  {}{}", scene_.caption,
@@ -251,9 +256,10 @@ class Interactive {
     const double sim = source_.time() - sim_start;
     std::fprintf(stderr,
                  "soccerbiped-view: %ld frames in %.2f s of wall time: %.1f fps at %dx%d; %.2f s simulated "
-                 "(%.2fx real time)\n",
+                 "(%.2fx real time); per frame %.1f ms physics, %.1f ms drawing and swapping\n",
                  frames, wall, wall > 0 ? frames / wall : 0.0, window_.width(), window_.height(), sim,
-                 wall > 0 ? sim / wall : 0.0);
+                 wall > 0 ? sim / wall : 0.0, frames ? 1e3 * physics_s / frames : 0.0,
+                 frames ? 1e3 * render_s / frames : 0.0);
   }
 
  private:
@@ -361,7 +367,8 @@ std::optional<ScenarioReport> run_viewer(const ViewerOptions& o, const BackendRe
     source = std::move(s);
   }
   const bool headless = o.screenshot_time || !o.record_dir.empty();
-  GlWindow window({o.width, o.height, !headless, o.samples, o.vsync, "soccerbiped-view"});
+  const int samples = o.samples >= 0 ? o.samples : headless ? 4 : 0;
+  GlWindow window({o.width, o.height, !headless, samples, o.vsync, "soccerbiped-view"});
   const Renderer renderer(source->model());
   if (o.screenshot_time) {
     take_screenshot(o, *source, window, renderer);

@@ -18,7 +18,9 @@ struct ViewerOptions {
   WalkScenario scenario;              ///< what to run (a replay uses its goal and character to draw)
   std::optional<Trace> replay;        ///< play this trace instead of running
   int width = 1280, height = 720;     ///< image size [px]
-  int samples = 4;                    ///< multisampling
+  /// Multisampling; -1: 4 offscreen, none in a window (Mesa's software
+  /// rasteriser draws 4x multisampled frames three times slower).
+  int samples = -1;
   bool vsync = true;
   std::optional<ViewCamera> camera;   ///< fixed camera; empty: follow the biped
   bool ghost = true, forces = true;
