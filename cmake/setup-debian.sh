@@ -13,6 +13,8 @@ packages=(
   catch2                             # Catch2 v2: tests
   libcli11-dev                       # CLI11: example command lines
   libbenchmark-dev                   # Google Benchmark: tests/benchmarks
+  libglfw3-dev libgl-dev libpng-dev  # soccerbiped-view (optional): window, OpenGL, PNG frames
+  xvfb xauth                         # xvfb-run: the viewer's screenshot tests without a display
 )
 
 missing=()

@@ -176,8 +176,13 @@ Renderer::Renderer(const CharacterModel& model) : root_(model.root) {
     Mesh mesh;
     for (const Shape& s : b.shapes) {
       switch (s.type) {
-        case Shape::Type::kSphere: append(mesh, sphere_mesh(s.center_B, s.radius, 24, 14)); break;
-        case Shape::Type::kCapsule: append(mesh, capsule_mesh(s.from_B, s.to_B, s.radius, 20, 6)); break;
+        // Fewer triangles on small shapes: the software rasteriser pays per triangle.
+        case Shape::Type::kSphere: {
+          const int slices = std::clamp(static_cast<int>(180.0 * s.radius), 8, 20);
+          append(mesh, sphere_mesh(s.center_B, s.radius, slices, std::max(4, slices * 3 / 5)));
+          break;
+        }
+        case Shape::Type::kCapsule: append(mesh, capsule_mesh(s.from_B, s.to_B, s.radius, 14, 4)); break;
         case Shape::Type::kBox: append(mesh, box_mesh(s.center_B, s.half_extents)); break;
       }
     }
@@ -188,7 +193,7 @@ Renderer::Renderer(const CharacterModel& model) : root_(model.root) {
   unit_box_ = box_mesh(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
   unit_cylinder_ = revolve({{0, 0, 0, -1}, {1, 0, 0, -1}, {1, 0, 1, 0}, {1, 1, 1, 0}, {1, 1, 0, 1}, {0, 1, 0, 1}}, 16);
   unit_cone_ = revolve({{0, 0, 0, -1}, {1, 0, 0, -1}, {1, 0, 1, 1}, {0, 1, 1, 1}}, 16);
-  ball_ = ball_mesh(40, 24);
+  ball_ = ball_mesh(36, 20);
 }
 
 void Renderer::draw(const Scene& scene, const ViewCamera& camera, int width, int height) const {
@@ -198,7 +203,6 @@ void Renderer::draw(const Scene& scene, const ViewCamera& camera, int width, int
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
-  draw_sky();
 
   glMatrixMode(GL_PROJECTION);
   const Eigen::Matrix4d proj = projection_matrix(camera, double(width) / height);
@@ -292,26 +296,31 @@ void Renderer::draw(const Scene& scene, const ViewCamera& camera, int width, int
   }
   glDisable(GL_FOG);
   glDisable(GL_LIGHTING);
+  draw_sky();
   glDisableClientState(GL_NORMAL_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
 }
 
 void Renderer::draw_sky() const {
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_LIGHTING);
+  // Last, at the far plane behind everything: the depth test then fills only
+  // the pixels nothing else covered (a software rasteriser's fill is the cost).
+  glDisable(GL_CULL_FACE);
+  glDepthMask(GL_FALSE);
+  glDepthFunc(GL_LEQUAL);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
   glBegin(GL_QUADS);
   colour(palette::kSkyHorizon);
-  glVertex2f(-1, -1);
-  glVertex2f(1, -1);
+  glVertex3f(-1, -1, 1);
+  glVertex3f(1, -1, 1);
   colour(palette::kSkyTop);
-  glVertex2f(1, 1);
-  glVertex2f(-1, 1);
+  glVertex3f(1, 1, 1);
+  glVertex3f(-1, 1, 1);
   glEnd();
-  glEnable(GL_DEPTH_TEST);
+  glDepthMask(GL_TRUE);
+  glEnable(GL_CULL_FACE);
 }
 
 void Renderer::draw_ground(const Scene& scene, const ViewCamera& camera) const {

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <memory>
 
+#include <GL/gl.h>
 #include <GLFW/glfw3.h>
 #include <fmt/format.h>
 
@@ -215,7 +216,7 @@ class Interactive {
     double sim_start = source_.time();
     target_ = source_.time();
     long frames = 0;
-    double physics_s = 0.0, render_s = 0.0;  // wall time spent in each
+    double physics_s = 0.0, render_s = 0.0, swap_s = 0.0;  // wall time spent in each
     while (!glfwWindowShouldClose(window_.handle())) {
       const auto now = clock::now();
       const double wall_dt = std::min(0.1, std::chrono::duration<double>(now - last).count());
@@ -238,8 +239,11 @@ class Interactive {
         std::fprintf(stderr, "saved %s\n", path.c_str());
         save_next_ = false;
       }
+      glFinish();  // so the drawing time is the drawing's, not the swap's
+      const auto s0 = clock::now();
+      render_s += std::chrono::duration<double>(s0 - r0).count();
       window_.end_frame();
-      render_s += std::chrono::duration<double>(clock::now() - r0).count();
+      swap_s += std::chrono::duration<double>(clock::now() - s0).count();
       ++frames;
       if (frames % 15 == 0)
         window_.set_title(fmt::format("soccerbiped-view  {}{}", scene_.caption,
@@ -256,10 +260,10 @@ class Interactive {
     const double sim = source_.time() - sim_start;
     std::fprintf(stderr,
                  "soccerbiped-view: %ld frames in %.2f s of wall time: %.1f fps at %dx%d; %.2f s simulated "
-                 "(%.2fx real time); per frame %.1f ms physics, %.1f ms drawing and swapping\n",
+                 "(%.2fx real time); per frame %.1f ms physics, %.1f ms drawing, %.1f ms swapping\n",
                  frames, wall, wall > 0 ? frames / wall : 0.0, window_.width(), window_.height(), sim,
                  wall > 0 ? sim / wall : 0.0, frames ? 1e3 * physics_s / frames : 0.0,
-                 frames ? 1e3 * render_s / frames : 0.0);
+                 frames ? 1e3 * render_s / frames : 0.0, frames ? 1e3 * swap_s / frames : 0.0);
   }
 
  private:
