@@ -31,3 +31,33 @@ TEST_CASE("the run plot is an SVG with the COM path and one mark per footstep") 
   CHECK(open_g == close_g);
   CHECK_THROWS_WITH(write_run_plot(r, "/no/such/dir/p.svg"), Contains("--svg: /no/such/dir/p.svg"));
 }
+
+TEST_CASE("the run plot of a soccer run has the ball path, the kick and the goal") {
+  ScenarioReport r;
+  r.scenario = "kick";
+  r.backend = "none";
+  for (int i = 0; i <= 30; ++i) {
+    WalkSample s{0.1 * i, Eigen::Vector3d(0.09 * i, 0.0, 1.0), Eigen::Vector3d::Zero(), 0.0, std::nullopt};
+    s.p_WBall = Eigen::Vector3d(i < 20 ? 3.0 : 3.0 + 0.8 * (i - 20), 0.0, 0.11);
+    r.samples.push_back(s);
+  }
+  r.ball.emplace();
+  r.ball->first_touch_time = 2.0;
+  r.ball->touches = 1;
+  r.kick.emplace();
+  r.kick->time = 2.0;
+  r.kick->ball_speed = 8.0;
+  GoalDef g;
+  g.center_W = Eigen::Vector2d(14.0, 0.0);
+  r.goal_def = g;
+  r.goal_normal_W = Eigen::Vector2d(-1.0, 0.0);
+  r.goal.emplace();
+  const std::string svg = run_plot_svg(r);
+  CHECK_THAT(svg, Contains("<polyline id=\"ball-path\""));
+  CHECK_THAT(svg, Contains("<circle id=\"first-touch\""));
+  CHECK_THAT(svg, Contains("<path id=\"kick\""));
+  CHECK_THAT(svg, Contains("<g id=\"goal\">"));
+  // The extent holds the goal (x to 14 m, posts at y = ±3.72 m) with 0.5 m
+  // margins rounded out to whole metres, at 100 px per metre.
+  CHECK_THAT(svg, Contains("width=\"1600\" height=\"1000\""));
+}

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// A top-down SVG plot of a run: the COM path, footsteps (left blue, right
-/// red) and requested footsteps, with a 1 m grid. No dependency beyond fmt.
+/// red) and requested footsteps, the ball's path, its first touch and the
+/// kick, the goal mouth, with a 1 m grid. No dependency beyond fmt.
 
 #include <string>
 
