@@ -184,7 +184,7 @@ void record(const ViewerOptions& o, Source& source, GlWindow& window, const Rend
   std::fprintf(stderr,
                "soccerbiped-view: wrote %d frames (%.0f per simulated second, %.2f s) to %s in %.1f s\n"
                "  as a video: ffmpeg -framerate %.0f -i %s/frame_%%05d.png -pix_fmt yuv420p run.mp4\n",
-               frames, o.record_fps, source.time(), o.record_dir.c_str(), wall, o.record_fps, o.record_fps,
+               frames, o.record_fps, source.time(), o.record_dir.c_str(), wall, o.record_fps,
                o.record_dir.c_str());
 }
 
