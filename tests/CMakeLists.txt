@@ -96,6 +96,11 @@ if(TARGET soccerbiped-view)
   sb_cli_test("view: malformed camera" ${_v} 2 "--camera: 1,2,3: expected 6 comma-separated numbers" --camera 1,2,3)
   sb_cli_test("view: walk options on a kick" ${_v} 2 "--speed: only for --scenario walk" --scenario kick --speed 1)
 
+  # The viewer's camera math and trace reader, no display needed.
+  add_executable(soccerbiped_viewer_unit_tests viewer/test_view_files.cpp)
+  target_link_libraries(soccerbiped_viewer_unit_tests PRIVATE soccerbiped_test_main soccerbiped_viewer_files)
+  catch_discover_tests(soccerbiped_viewer_unit_tests TEST_PREFIX "viewer: " PROPERTIES LABELS viewer)
+
   find_program(SB_XVFB_RUN xvfb-run)
   if(SB_XVFB_RUN)
     # A known state (the default walk at t = 1 s) from a fixed camera, three ways.
@@ -110,7 +115,7 @@ if(TARGET soccerbiped-view)
       set_tests_properties("viewer: ${_t}" PROPERTIES LABELS viewer FIXTURES_SETUP viewer_shots RESOURCE_LOCK xvfb)
     endforeach()
     add_executable(soccerbiped_viewer_check viewer/check_screenshot.cpp)
-    target_link_libraries(soccerbiped_viewer_check PRIVATE soccerbiped_viewer_image soccerbiped_example_common)
+    target_link_libraries(soccerbiped_viewer_check PRIVATE soccerbiped_viewer_files soccerbiped_example_common)
     add_test(NAME "viewer: the biped's pixels fall in its projected box; ghost and forces change the image"
       COMMAND soccerbiped_viewer_check 1 ${_cam} ${_shots}/walk_t1.png ${_shots}/walk_t1_no_ghost.png
         ${_shots}/walk_t1_no_forces.png)
