@@ -85,7 +85,7 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
   sb_cli_test("kick: ball inside the goal" ${_k} 2 "--ball: the ball at \\(5, 0\\) is inside or on the goal mouth"
     --ball 5,0 --goal 5.05,0)
   sb_cli_test("kick: goal of zero width" ${_k} 2 "--goal-width: must be > 0, got 0" --goal-width 0)
-  sb_cli_test("kick: NaN ball coordinates" ${_k} 2 "--ball: coordinates must be finite numbers" --ball nan,0)
+  sb_cli_test("kick: NaN ball coordinates" ${_k} 2 "--ball: nan,0: .nan. is not a finite number" --ball nan,0)
   sb_cli_test("kick: distance without a target" ${_k} 2 "--distance: needs --target" --distance 10)
   sb_cli_test("kick: ball with three numbers" ${_k} 2 "--ball: 1,2,3: expected X,Y or X,Y,VX,VY, got 3 numbers" --ball 1,2,3)
   sb_cli_test("kick: invalid skill file" ${_k} 2 "bad_kick.json: /kick/window: lower 0.5 >= upper 0.1"
