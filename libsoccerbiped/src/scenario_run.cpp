@@ -126,6 +126,7 @@ ScenarioRun::ScenarioRun(const WalkScenario& sc, const BackendRegistry& backends
     const Eigen::Vector2d target = goal_ ? goal_->center_W() : *sc_.kick_target_W;
     task_.emplace(model_, std::move(sdef), kick ? SoccerSkill::kKick : SoccerSkill::kDribble, sc_.ball_params, target,
                   sc_.kick_distance);
+    if (!goal_) task_->single_kick();
   }
 
   r_.scenario = sc_.name;
@@ -399,6 +400,10 @@ void ScenarioRun::finish_report() {
     case ScenarioSkill::kDribble: r_.success = !r_.fell && r_.goal && r_.goal->scored; break;
     case ScenarioSkill::kKick:
       r_.success = !r_.fell && r_.kick && r_.kick->walking_after && (!r_.goal || r_.goal->scored);
+      // On an open field with a commanded distance, the ball must also stop within ±20% of it.
+      if (r_.success && !r_.goal && sc_.kick_distance)
+        r_.success = r_.kick->rest_distance &&
+                     std::abs(*r_.kick->rest_distance - *sc_.kick_distance) <= 0.2 * *sc_.kick_distance;
       break;
   }
   if (!report_done_ && !sc_.fel_save_path.empty()) {

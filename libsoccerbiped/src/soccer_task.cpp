@@ -120,7 +120,8 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
       if (striker && !kicked_ && !finished_ && well_aligned && kicker_swings &&
           ahead >= def_.kick.window.x() && ahead <= def_.kick.window.y() &&
           std::abs(lateral) <= def_.kick.lateral_window && ball.v_WBl.head<2>().norm() < 0.5) {
-        const double distance = kick_distance_ ? *kick_distance_ : (target_W_ - b).norm();
+        const double distance =
+            kick_distance_ ? *kick_distance_ : def_.kick.goal_distance_factor * (target_W_ - b).norm();
         kick_.begin(skill_ == SoccerSkill::kKick ? kick_strength_for_distance(def_.kick, distance)
                                                  : def_.dribble.tap_strength);
         if (skill_ == SoccerSkill::kDribble) ++taps_;

@@ -100,8 +100,12 @@ struct KickDef {
   int attempts = 3;
   /// The kick starts only this well aligned: |cross-track error| [m] and |heading error| [rad].
   double max_cross_error = 0.2, max_heading_error = 0.35;
-  /// Commanded distance [m] → strength in [0, 1.5] scaling the bumps; a table, linear between points.
+  /// Commanded distance [m] → strength in [0, 1.5] scaling the bumps; a table,
+  /// linear between points (calibrated: the ball's rest distance on both engines).
   std::vector<Eigen::Vector2d> strength_by_distance{{5.0, 0.5}, {11.0, 1.0}, {20.0, 1.2}};
+  /// Toward a goal the kick is planned for this many times the distance to
+  /// it, so the ball still rolls briskly at the line.
+  double goal_distance_factor = 1.5;
 };
 
 struct SoccerControllerDef {

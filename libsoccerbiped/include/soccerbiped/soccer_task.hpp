@@ -57,6 +57,8 @@ class SoccerTask {
   bool may_kick_again() const {
     return skill_ == SoccerSkill::kKick && !finished_ && static_cast<int>(kicks_.size()) < def_.kick.attempts;
   }
+  /// On an open field the one kick is the measurement: no second attempt.
+  void single_kick() { def_.kick.attempts = 1; }
 
   TaskPhase phase() const { return phase_; }
   SoccerSkill skill() const { return skill_; }
