@@ -388,7 +388,13 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
       const double lateral = (state.p_WCom - step_start_com_W_).dot(left_W) / step_time_;
       const double pair = 0.5 * (lateral + last_step_lateral_);
       last_step_lateral_ = lateral;
-      if (command.lateral_speed != 0.0 || lateral_correction_ != 0.0)
+      // While turning, the COM path curves away from the heading: that is no
+      // sideways error, and integrating it would make the walker drift sideways
+      // once the turn ends. Hold the correction and let it fade.
+      const bool turning = std::abs(wrap_angle(facing - step_start_heading_)) > 0.12;
+      if (turning)
+        lateral_correction_ *= 0.5;
+      else if (command.lateral_speed != 0.0 || lateral_correction_ != 0.0)
         lateral_correction_ = std::clamp(lateral_correction_ + def_.steering.lateral_gain * (command.lateral_speed - pair),
                                          -def_.steering.lateral_correction_limit, def_.steering.lateral_correction_limit);
     }
@@ -416,6 +422,7 @@ void WalkController::switch_stance(const CharacterState& state) {
   phase_ = 0.0;
   step_time_ = 0.0;
   step_start_com_W_ = state.p_WCom;
+  step_start_heading_ = heading_of(state.bodies[model_.root].q_WB);
 }
 
 }  // namespace soccerbiped

@@ -145,6 +145,7 @@ class WalkController {
   double last_step_lateral_ = 0.0;
   double step_time_ = 0.0;
   Eigen::Vector3d step_start_com_W_ = Eigen::Vector3d::Zero();
+  double step_start_heading_ = 0.0;
   Eigen::Vector3d last_footstep_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d swing_start_W_ = Eigen::Vector3d::Zero();  // swing ankle at lift-off
   bool swing_start_known_ = false;
