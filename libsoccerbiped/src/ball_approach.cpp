@@ -92,6 +92,14 @@ ApproachOutput BallApproach::update(const Eigen::Vector2d& p_WCom, const Eigen::
     waypoint = out.aim_ball_W - (def_.behind_distance + std::abs(out.cross)) * g + lane_offset * n;
   const Eigen::Vector2d to = waypoint - p_WCom;
   out.heading = to.norm() > 1e-6 ? std::atan2(to.y(), to.x()) : heading;
+  // Going round: keep the ball out of the way of the feet. If the ball lies
+  // just ahead within the walker's width, steer away from it.
+  const Eigen::Vector2d fwd(std::cos(heading), std::sin(heading));
+  const Eigen::Vector2d to_ball_now = p_WBall - p_WCom;
+  const double ball_ahead = to_ball_now.dot(fwd);
+  const double ball_left = to_ball_now.dot(Eigen::Vector2d(-fwd.y(), fwd.x()));
+  if (ball_ahead > 0.0 && ball_ahead < 1.2 && std::abs(ball_left) < 0.5)
+    out.heading = heading + (ball_left >= 0.0 ? -0.8 : 0.8);
   // Slow down while facing far from where we go, so the turn happens on the spot.
   const double turn = std::abs(wrap_angle(out.heading - heading));
   out.speed = turn > 1.2 ? 0.3 : def_.speed;
