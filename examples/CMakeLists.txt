@@ -9,3 +9,34 @@ target_link_libraries(soccerbiped_example_common PUBLIC soccerbiped_builtin_back
 add_executable(soccerbiped-walk walk/main.cpp)
 target_link_libraries(soccerbiped-walk PRIVATE soccerbiped_example_common)
 install(TARGETS soccerbiped-walk RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# ---- soccerbiped-eval: seeded batch evaluation (issue 7) ------------------
+# The tool's parts are a library so the tests can drive them without the CLI.
+find_package(Threads REQUIRED)
+set(SB_EMBED_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/eval/ranges.json)
+set(SB_EMBED_SYMBOL kEvalRangesJson)
+file(READ ${SB_EMBED_SOURCE} SB_EMBED_TEXT)
+configure_file(${PROJECT_SOURCE_DIR}/libsoccerbiped/src/embedded_data.cpp.in
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_eval_ranges.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SB_EMBED_SOURCE})
+
+add_library(soccerbiped_eval STATIC
+  eval/batch.cpp
+  eval/families.cpp
+  eval/progress.cpp
+  eval/push_bisect.cpp
+  eval/pushed_walk.cpp
+  eval/ranges.cpp
+  eval/summary.cpp
+  eval/trial_record.cpp
+  eval/trial_seed.cpp
+  eval/walk_push.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_eval_ranges.cpp)
+target_include_directories(soccerbiped_eval PUBLIC eval)
+target_link_libraries(soccerbiped_eval PUBLIC SoccerBiped::core nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE fmt::fmt)
+target_compile_options(soccerbiped_eval PRIVATE -Wall -Wextra -Wpedantic)
+
+add_executable(soccerbiped-eval eval/main.cpp)
+target_link_libraries(soccerbiped-eval PRIVATE soccerbiped_eval soccerbiped_example_common fmt::fmt)
+install(TARGETS soccerbiped-eval RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

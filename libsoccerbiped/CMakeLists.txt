@@ -31,6 +31,7 @@ add_library(soccerbiped_core
   src/leg_ik.cpp
   src/pd_servo.cpp
   src/run_plot.cpp
+  src/statistics.cpp
   src/walk_controller.cpp
   src/walk_controller_loader.cpp
   src/walk_scenario.cpp

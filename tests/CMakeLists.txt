@@ -15,7 +15,8 @@ add_executable(soccerbiped_unit_tests
   unit/test_leg_ik.cpp
   unit/test_pd_servo.cpp
   unit/test_registry.cpp
-  unit/test_run_plot.cpp)
+  unit/test_run_plot.cpp
+  unit/test_statistics.cpp)
 target_link_libraries(soccerbiped_unit_tests PRIVATE soccerbiped_test_main SoccerBiped::core
   nlohmann_json::nlohmann_json)
 target_compile_definitions(soccerbiped_unit_tests PRIVATE

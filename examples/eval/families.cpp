@@ -1,0 +1,21 @@
+#include "families.hpp"
+
+#include "soccerbiped/data_error.hpp"
+
+namespace soccerbiped::eval {
+
+const std::vector<FamilyDef>& families() {
+  static const std::vector<FamilyDef> all = {walk_push_family(), push_bisect_family()};
+  return all;
+}
+
+const FamilyDef& find_family(const std::string& name) {
+  std::string known;
+  for (const FamilyDef& f : families()) {
+    if (f.name == name) return f;
+    known += (known.empty() ? "" : ", ") + f.name;
+  }
+  throw DataError("--family", "", "unknown family '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace soccerbiped::eval

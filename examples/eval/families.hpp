@@ -1,0 +1,24 @@
+#pragma once
+// Every scenario family soccerbiped-eval knows. Adding one (dribble,
+// moving-ball, kick, kick-distance once the soccer runner exists) is one
+// function returning its FamilyDef, in its own file, listed in families().
+
+#include <string>
+#include <vector>
+
+#include "family.hpp"
+
+namespace soccerbiped::eval {
+
+/// Walk with one torso push of random direction, force and stride phase;
+/// success = no fall.
+FamilyDef walk_push_family();
+/// For evenly spaced directions, the largest survived torso push by bisection.
+FamilyDef push_bisect_family();
+
+/// All families, in the order --help lists them.
+const std::vector<FamilyDef>& families();
+/// The family called `name`; throws DataError naming --family and the known ones.
+const FamilyDef& find_family(const std::string& name);
+
+}  // namespace soccerbiped::eval

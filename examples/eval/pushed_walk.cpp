@@ -1,0 +1,25 @@
+#include "pushed_walk.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace soccerbiped::eval {
+
+PushedWalkRun run_pushed_walk(const PushedWalk& w, const BackendRegistry& backends) {
+  WalkScenario s;
+  s.name = w.name;
+  s.backend = w.backend;
+  s.duration = w.duration;
+  s.seed = w.seed;
+  const Eigen::Vector3d force_W(w.force * std::cos(w.direction), w.force * std::sin(w.direction), 0.0);
+  if (w.force > 0) s.pushes.push_back({w.push_start, w.push_duration, force_W});
+  PushedWalkRun run{run_walk_scenario(s, backends), ""};
+  // fmt's "{}" prints the shortest text that reads back as the same double.
+  run.replay = fmt::format("soccerbiped-walk --backend {} --duration {} --seed {}", w.backend, w.duration, w.seed);
+  if (w.force > 0)
+    run.replay += fmt::format(" --push {},{},{},0,{}", w.push_start, force_W.x(), force_W.y(), w.push_duration);
+  return run;
+}
+
+}  // namespace soccerbiped::eval

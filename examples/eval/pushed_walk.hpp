@@ -1,0 +1,32 @@
+#pragma once
+// The run both push families are made of: the default walk with one torso
+// push, exactly as `soccerbiped-walk --push T,FX,FY,0,DUR` runs it, so every
+// trial can be replayed with the walk program.
+
+#include <cstdint>
+#include <string>
+
+#include "soccerbiped/backend_registry.hpp"
+#include "soccerbiped/walk_scenario.hpp"
+
+namespace soccerbiped::eval {
+
+struct PushedWalk {
+  std::string name;               ///< scenario name in the report
+  std::string backend;
+  double duration = 0.0;          ///< simulated time [s]
+  std::uint32_t seed = 0;
+  double push_start = 0.0;        ///< [s]
+  double push_duration = 0.2;     ///< [s]
+  double force = 0.0;             ///< [N], horizontal
+  double direction = 0.0;         ///< [rad] about z from +x (the walking direction)
+};
+
+struct PushedWalkRun {
+  ScenarioReport report;
+  std::string replay;             ///< the soccerbiped-walk command line of this run
+};
+
+PushedWalkRun run_pushed_walk(const PushedWalk& walk, const BackendRegistry& backends);
+
+}  // namespace soccerbiped::eval

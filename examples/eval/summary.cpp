@@ -1,0 +1,82 @@
+#include "summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "families.hpp"
+#include "soccerbiped/statistics.hpp"
+
+namespace soccerbiped::eval {
+
+std::string success_cell(int successes, int trials) {
+  if (trials == 0) return "–";
+  return fmt::format("{}/{} ({:.0f}%)", successes, trials, 100.0 * successes / trials);
+}
+
+std::string interval_cell(int successes, int trials) {
+  const ProportionInterval ci = wilson_interval(successes, trials);
+  return fmt::format("{:.1f}–{:.1f}%", 100.0 * ci.lower, 100.0 * ci.upper);
+}
+
+namespace {
+
+std::string median_cell(const std::vector<const TrialRecord*>& rows, const Metric& m) {
+  std::vector<double> values;
+  for (const TrialRecord* r : rows) {
+    const auto it = r->metrics.find(m.key);
+    if (it != r->metrics.end() && it->second && std::isfinite(*it->second)) values.push_back(*it->second);
+  }
+  if (values.empty()) return "–";
+  return fmt::format("{:.{}f} (n={})", median(values), m.decimals, values.size());
+}
+
+std::string family_table(const FamilyDef& family, const std::vector<const TrialRecord*>& records) {
+  std::string md = fmt::format("### {}\n\n{}.\n\n| engine | trials | success | 95% CI | falls |", family.name,
+                               family.summary);
+  for (const Metric& m : family.metrics) md += fmt::format(" median {} |", m.label);
+  md += " median real-time factor |\n|---|---|---|---|---|";
+  for (std::size_t i = 0; i < family.metrics.size(); ++i) md += "---|";
+  md += "---|\n";
+
+  std::vector<std::string> engines;
+  for (const TrialRecord* r : records)
+    if (std::find(engines.begin(), engines.end(), r->backend) == engines.end()) engines.push_back(r->backend);
+  for (const std::string& engine : engines) {
+    std::vector<const TrialRecord*> rows;
+    for (const TrialRecord* r : records)
+      if (r->backend == engine) rows.push_back(r);
+    const int n = static_cast<int>(rows.size());
+    const int ok = static_cast<int>(std::count_if(rows.begin(), rows.end(), [](auto* r) { return r->success; }));
+    const int falls = static_cast<int>(std::count_if(rows.begin(), rows.end(), [](auto* r) { return r->fell; }));
+    std::vector<double> rtf;
+    for (const TrialRecord* r : rows) rtf.push_back(r->real_time_factor());
+    md += fmt::format("| {} | {} | {} | {} | {} |", engine, n, success_cell(ok, n), interval_cell(ok, n), falls);
+    for (const Metric& m : family.metrics) md += " " + median_cell(rows, m) + " |";
+    md += fmt::format(" {:.1f}× |\n", median(rtf));
+  }
+  md += "\nMedians are over the trials where the metric applies (n of them).\n";
+  if (family.detail_tables) md += "\n" + family.detail_tables(records);
+  return md;
+}
+
+}  // namespace
+
+std::string summary_tables(const std::vector<TrialRecord>& records) {
+  std::vector<std::string> names;
+  for (const TrialRecord& r : records)
+    if (std::find(names.begin(), names.end(), r.family) == names.end()) names.push_back(r.family);
+  std::sort(names.begin(), names.end());
+  std::string md;
+  for (const std::string& name : names) {
+    const FamilyDef& family = find_family(name);
+    std::vector<const TrialRecord*> mine;
+    for (const TrialRecord& r : records)
+      if (r.family == name) mine.push_back(&r);
+    md += (md.empty() ? "" : "\n") + family_table(family, mine);
+  }
+  return md;
+}
+
+}  // namespace soccerbiped::eval
