@@ -79,5 +79,41 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
   sb_cli_test("walk: unwritable svg" ${_w} 2 "--svg: /no/such/dir/p.svg: cannot open file for writing"
     --svg /no/such/dir/p.svg --duration 0.1)
   sb_cli_test("walk: a short walk succeeds" ${_w} 0 "success" --duration 1)
+
+  set(_e soccerbiped-eval)
+  set(_wp run --family walk-push --trials 2)
+  sb_cli_test("eval: unknown family" ${_e} 2 "unknown family 'dribbel' \\(known: walk-push, push-bisect\\)"
+    run --family dribbel --trials 2)
+  sb_cli_test("eval: zero trials" ${_e} 2 "--trials: must be > 0, got 0" run --family walk-push --trials 0)
+  sb_cli_test("eval: negative trials" ${_e} 2 "--trials: must be > 0, got -3" run --family walk-push --trials -3)
+  sb_cli_test("eval: unreadable ranges file" ${_e} 2 "/no/such/ranges.json: cannot open file for reading"
+    ${_wp} --ranges /no/such/ranges.json)
+  sb_cli_test("eval: invalid ranges file" ${_e} 2 "bad_ranges.json: /walk-push/force: lower 700 > upper 100"
+    ${_wp} --ranges ${CMAKE_CURRENT_SOURCE_DIR}/eval/bad_ranges.json)
+  sb_cli_test("eval: shard index out of range" ${_e} 2 "--shard: 2/2: need 0 <= i < n" ${_wp} --shard 2/2)
+  sb_cli_test("eval: malformed shard" ${_e} 2 "--shard: half: expected i/n" ${_wp} --shard half)
+  sb_cli_test("eval: unknown backend" ${_e} 2 "--backend: physx: unknown backend \\(built: " ${_wp} --backend physx)
+  sb_cli_test("eval: zero jobs" ${_e} 2 "--jobs: must be > 0, got 0" ${_wp} --jobs 0)
+  sb_cli_test("eval: duration before the push" ${_e} 2 "--duration: 5 s ends before the latest push" ${_wp} --duration 5)
+  sb_cli_test("eval: unwritable output" ${_e} 2 "--out: /no/such/dir/o.jsonl: cannot open file for writing"
+    ${_wp} --out /no/such/dir/o.jsonl)
+  sb_cli_test("eval: no subcommand" ${_e} 2 "A subcommand is required")
+  sb_cli_test("eval: merge of a missing file" ${_e} 2 "/no/such/a.jsonl: cannot open file for reading"
+    merge /no/such/a.jsonl)
+  sb_cli_test("eval: merge of a file that is not trial records" ${_e} 2 "bad_ranges.json:1: not valid JSON"
+    merge ${CMAKE_CURRENT_SOURCE_DIR}/eval/bad_ranges.json)
+
+  # ---- the evaluation tool: its parts, determinism, shards -----------------
+  add_executable(soccerbiped_eval_tests eval/test_eval.cpp)
+  target_link_libraries(soccerbiped_eval_tests PRIVATE soccerbiped_test_main soccerbiped_eval
+    soccerbiped_builtin_backends)
+  catch_discover_tests(soccerbiped_eval_tests TEST_PREFIX "eval: " PROPERTIES LABELS eval)
+  foreach(_check determinism shards)
+    add_test(NAME "eval: ${_check} of walk-push runs" COMMAND ${CMAKE_COMMAND}
+      -DPROGRAM=$<TARGET_FILE:soccerbiped-eval> -DRANGES=${CMAKE_CURRENT_SOURCE_DIR}/eval/short_ranges.json
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/eval/${_check}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/eval/eval_${_check}.cmake)
+    set_tests_properties("eval: ${_check} of walk-push runs" PROPERTIES LABELS eval)
+  endforeach()
 endif()
 add_subdirectory(benchmarks)

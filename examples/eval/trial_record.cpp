@@ -59,7 +59,8 @@ TrialRecord record_from_json_line(const std::string& line, const std::string& wh
   } catch (const nlohmann::json::parse_error& e) {
     throw DataError(where, "", fmt::format("not valid JSON ({})", e.what()));
   }
-  if (!j.is_object() || j.value("schema", std::string()) != kSchema)
+  const auto schema = j.is_object() ? j.find("schema") : j.end();
+  if (!j.is_object() || schema == j.end() || !schema->is_string() || schema->get<std::string>() != kSchema)
     throw DataError(where, "/schema", fmt::format("not a trial record (expected schema \"{}\")", kSchema));
   TrialRecord r;
   r.family = get<std::string>(j, "family", where);

@@ -1,0 +1,18 @@
+# The same family twice, and with --jobs 1 vs --jobs 2, gives identical
+# per-trial records. Inputs: PROGRAM, RANGES, WORK_DIR.
+include(${CMAKE_CURRENT_LIST_DIR}/eval_common.cmake)
+file(MAKE_DIRECTORY ${WORK_DIR})
+set(args run --family walk-push --trials 4 --backend ode --seed 5 --ranges ${RANGES})
+eval_run(${WORK_DIR}/first ${args} --jobs 2)
+eval_run(${WORK_DIR}/second ${args} --jobs 2)
+eval_run(${WORK_DIR}/serial ${args} --jobs 1)
+eval_untimed(${WORK_DIR}/first.jsonl first)
+eval_untimed(${WORK_DIR}/second.jsonl second)
+eval_untimed(${WORK_DIR}/serial.jsonl serial)
+string(REGEX MATCHALL "\n" lines "${first}")
+list(LENGTH lines n)
+if(NOT n EQUAL 4)
+  message(FATAL_ERROR "expected 4 records, got ${n}")
+endif()
+eval_expect_equal("${first}" "${second}" "two runs with --jobs 2")
+eval_expect_equal("${first}" "${serial}" "--jobs 2 and --jobs 1 records")

@@ -1,0 +1,277 @@
+// The parts of soccerbiped-eval: per-trial generators, the ranges file, trial
+// records, the batch runner (with a stand-in family, no engine), the tables,
+// and one real push-bisect trial.
+
+#include <cmath>
+#include <cstdlib>
+#include <set>
+
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+
+#include "batch.hpp"
+#include "families.hpp"
+#include "ranges.hpp"
+#include "soccerbiped/data_error.hpp"
+#include "soccerbiped_builtin_backends.hpp"
+#include "summary.hpp"
+#include "trial_record.hpp"
+#include "trial_seed.hpp"
+
+using namespace soccerbiped;
+using namespace soccerbiped::eval;
+using Catch::Matchers::Contains;
+using Catch::Matchers::Equals;
+using Catch::Matchers::StartsWith;
+
+TEST_CASE("splitmix64 gives the reference sequence") {
+  // The published splitmix64's first outputs from state 0.
+  TrialRng rng(0);
+  CHECK(rng.next() == 0xe220a8397b1dcdafULL);
+  CHECK(rng.next() == 0x6e789e6aa1b965f4ULL);
+}
+
+TEST_CASE("a trial's generator depends on base seed, family and index only") {
+  const auto first = [](std::uint64_t seed, const char* family, std::uint64_t i) {
+    return trial_rng(seed, family, i).next();
+  };
+  CHECK(first(7, "walk-push", 3) == first(7, "walk-push", 3));
+  std::set<std::uint64_t> distinct;
+  for (std::uint64_t i = 0; i < 100; ++i) distinct.insert(first(7, "walk-push", i));
+  CHECK(distinct.size() == 100);
+  CHECK(first(7, "walk-push", 3) != first(8, "walk-push", 3));
+  CHECK(first(7, "walk-push", 3) != first(7, "push-bisect", 3));
+
+  TrialRng rng(42);
+  for (int i = 0; i < 1000; ++i) {
+    const double u = rng.uniform(-2.0, 5.0);
+    CHECK(u >= -2.0);
+    CHECK(u < 5.0);
+  }
+  CHECK(rng.uniform(0.2, 0.2) == 0.2);
+}
+
+TEST_CASE("shard specs") {
+  const Shard s = parse_shard("1/3");
+  CHECK(s.index == 1);
+  CHECK(s.count == 3);
+  CHECK_THROWS_WITH(parse_shard("3/3"), Equals("--shard: 3/3: need 0 <= i < n, got i = 3, n = 3"));
+  CHECK_THROWS_WITH(parse_shard("1/0"), Contains("need 0 <= i < n"));
+  for (const char* bad : {"1", "a/b", "-1/2", "1/2/3", "/2", ""})
+    CHECK_THROWS_WITH(parse_shard(bad), Contains("expected i/n with whole numbers"));
+}
+
+namespace {
+
+RangesFile ranges_with(const std::string& walk_push_section) {
+  return RangesFile::parse(R"({"schema": "soccerbiped.eval-ranges/1", "walk-push": )" + walk_push_section + "}",
+                           "r.json");
+}
+
+void configure_walk_push(const RangesFile& file, RunSettings settings = {}) {
+  find_family("walk-push").configure(file.section("walk-push"), settings);
+}
+
+const char* kGoodWalkPush =
+    R"({"duration": 6, "push_start": [2, 2.9], "push_duration": [0.2, 0.2], "force": [100, 500], "direction_deg": [-180, 180]})";
+
+}  // namespace
+
+TEST_CASE("the built-in ranges configure every family") {
+  const RangesFile builtin = RangesFile::builtin();
+  std::vector<std::string> names;
+  for (const FamilyDef& f : families()) names.push_back(f.name);
+  builtin.allow_only_families(names);
+  for (const FamilyDef& f : families()) CHECK(f.configure(builtin.section(f.name), {}));
+}
+
+TEST_CASE("ranges errors name the file, the JSON path and the reason") {
+  configure_walk_push(ranges_with(kGoodWalkPush));
+  CHECK_THROWS_WITH(
+      configure_walk_push(ranges_with(
+          R"({"duration": 6, "push_start": [2, 2.9], "push_duration": [0.2, 0.2], "force": [500, 100], "direction_deg": [-180, 180]})")),
+      Equals("r.json: /walk-push/force: lower 500 > upper 100"));
+  CHECK_THROWS_WITH(
+      configure_walk_push(ranges_with(
+          R"({"duration": 6, "push_start": [2, 2.9], "push_duration": [0.2, 0.2], "force": [100, "a"], "direction_deg": [-180, 180]})")),
+      Equals("r.json: /walk-push/force/1: expected a number, got string"));
+  CHECK_THROWS_WITH(configure_walk_push(ranges_with(R"({"duration": 6})")),
+                    Equals("r.json: /walk-push/push_start: missing"));
+  CHECK_THROWS_WITH(configure_walk_push(ranges_with(R"({"durration": 6})")),
+                    StartsWith("r.json: /walk-push/durration: unknown key (expected one of: duration, "));
+  CHECK_THROWS_WITH(
+      configure_walk_push(ranges_with(
+          R"({"duration": 2, "push_start": [2, 2.9], "push_duration": [0.2, 0.2], "force": [100, 500], "direction_deg": [-180, 180]})")),
+      Equals("r.json: /walk-push/duration: 2 s ends before the latest push does (3.1 s)"));
+  RunSettings short_run;
+  short_run.duration = 3.0;
+  CHECK_THROWS_WITH(configure_walk_push(ranges_with(kGoodWalkPush), short_run),
+                    Equals("--duration: 3 s ends before the latest push does (3.1 s)"));
+  CHECK_THROWS_WITH(ranges_with(R"({"duration": 6,})"), StartsWith("r.json: not valid JSON ("));
+  CHECK_THROWS_WITH(RangesFile::parse(R"({"walk-push": {}})", "r.json"),
+                    Equals("r.json: /schema: expected \"soccerbiped.eval-ranges/1\""));
+  CHECK_THROWS_WITH(ranges_with(kGoodWalkPush).section("dribble"),
+                    Equals("r.json: /dribble: missing (no ranges for this family)"));
+  CHECK_THROWS_WITH(ranges_with(kGoodWalkPush).allow_only_families({"push-bisect"}),
+                    Equals("r.json: /walk-push: unknown family (known: push-bisect)"));
+  CHECK_THROWS_WITH(RangesFile::load("/no/such/ranges.json"),
+                    Equals("/no/such/ranges.json: cannot open file for reading"));
+  CHECK_THROWS_WITH(find_family("kick"), Equals("--family: unknown family 'kick' (known: walk-push, push-bisect)"));
+}
+
+namespace {
+
+// A stand-in family: no engine, parameters from the trial's generator, and
+// a trial that takes longer the lower its index so they finish out of order.
+FamilyDef fake_family() {
+  FamilyDef f;
+  f.name = "fake";
+  f.summary = "a stand-in";
+  f.metrics = {{"x", "x [1]", 3}};
+  f.configure = [](const RangesSection&, const RunSettings&) -> TrialFn {
+    return [](const TrialInput& in) {
+      if (in.backend == "broken" && in.index == 2) throw DataError("fake", "/x", "trial 2 is broken");
+      if (in.backend == "dying" && in.index == 1) ::_exit(3);
+      ::usleep(static_cast<useconds_t>(2000 * (in.trials - in.index)));
+      TrialResult r;
+      const double x = in.rng->uniform(0.0, 1.0);
+      r.params = {{"x", x}, {"backend_seen", in.backend}};
+      r.metrics["x"] = x;
+      r.metrics["none"] = std::nullopt;
+      r.success = x < 0.5;
+      r.sim_time = 1.0;
+      r.wall_time = 0.01;
+      r.report_json = R"({"schema": "soccerbiped.report/1"})";
+      return r;
+    };
+  };
+  return f;
+}
+
+std::vector<std::string> lines_of(const BatchPlan& plan) {
+  std::vector<std::string> lines;
+  run_batch(plan, builtin_backends(), [&](const TrialRecord& r) { lines.push_back(to_json_line(r)); });
+  return lines;
+}
+
+}  // namespace
+
+TEST_CASE("a batch gives the same records in trial order whatever the jobs and shards") {
+  static const FamilyDef family = fake_family();
+  BatchPlan plan;
+  plan.family = &family;
+  plan.trial = family.configure(RangesFile::builtin().section("walk-push"), {});
+  plan.backends = {"one", "two"};
+  plan.trials = 7;
+  plan.base_seed = 11;
+  plan.jobs = 1;
+  const std::vector<std::string> serial = lines_of(plan);
+  REQUIRE(serial.size() == 14);
+  plan.jobs = 3;
+  CHECK(lines_of(plan) == serial);
+
+  std::vector<TrialRecord> sharded;
+  for (int i = 0; i < 3; ++i) {
+    plan.shard = {i, 3};
+    for (TrialRecord& r : run_batch(plan, builtin_backends())) sharded.push_back(std::move(r));
+  }
+  sort_records(&sharded, {"one", "two"});
+  std::vector<std::string> merged;
+  for (const TrialRecord& r : sharded) merged.push_back(to_json_line(r));
+  CHECK(merged == serial);
+}
+
+TEST_CASE("a failing trial stops the batch with its error") {
+  static const FamilyDef family = fake_family();
+  BatchPlan plan;
+  plan.family = &family;
+  plan.trial = family.configure(RangesFile::builtin().section("walk-push"), {});
+  plan.trials = 4;
+  for (const int jobs : {1, 2}) {
+    plan.jobs = jobs;
+    plan.backends = {"broken"};
+    CHECK_THROWS_WITH(run_batch(plan, builtin_backends()), Equals("fake: /x: trial 2 is broken"));
+  }
+  plan.backends = {"dying"};
+  plan.jobs = 2;
+  CHECK_THROWS_WITH(run_batch(plan, builtin_backends()),
+                    Equals("fake trial 1 on dying: its worker died (exit status 3)"));
+}
+
+TEST_CASE("records survive a round trip through their JSON line") {
+  TrialRecord r;
+  r.family = "walk-push";
+  r.backend = "ode";
+  r.trial = 2;
+  r.trials = 5;
+  r.base_seed = 0xfedcba9876543210ULL;
+  r.seed = 4000000000u;
+  r.params = {{"force", 123.456789}};
+  r.metrics = {{"a", 0.1}, {"b", std::nullopt}};
+  r.success = true;
+  r.sim_time = 13.0;
+  r.wall_time = 1.3;
+  r.report = {{"schema", "soccerbiped.report/1"}};
+  r.replay = "soccerbiped-walk --duration 13";
+  const std::string line = to_json_line(r);
+  CHECK(to_json_line(record_from_json_line(line, "x.jsonl:1")) == line);
+  CHECK_THROWS_WITH(record_from_json_line("{\"schema\": 3}", "x.jsonl:4"),
+                    Equals("x.jsonl:4: /schema: not a trial record (expected schema \"soccerbiped.eval-trial/1\")"));
+  CHECK_THROWS_WITH(record_from_json_line("{", "x.jsonl:5"), StartsWith("x.jsonl:5: not valid JSON"));
+}
+
+TEST_CASE("the summary table counts, bounds and takes medians") {
+  std::vector<TrialRecord> records;
+  const double forces[] = {150, 250, 260, 420};
+  for (int i = 0; i < 4; ++i) {
+    TrialRecord r;
+    r.family = "walk-push";
+    r.backend = "ode";
+    r.trial = i;
+    r.trials = 4;
+    r.success = i != 3;
+    r.fell = i == 3;
+    r.params = {{"force", forces[i]}};
+    r.metrics = {{"mean_speed", r.fell ? std::nullopt : std::optional<double>(0.8 + 0.05 * i)},
+                 {"fall_after_push", r.fell ? std::optional<double>(1.25) : std::nullopt}};
+    r.sim_time = 10.0;
+    r.wall_time = 1.0 + i;  // real-time factors 10, 5, 3.33, 2.5: median 4.17
+    records.push_back(r);
+  }
+  const std::string md = summary_tables(records);
+  INFO(md);
+  // 3/4: Wilson 95% [30.06%, 95.44%].
+  CHECK_THAT(md, Contains("| ode | 4 | 3/4 (75%) | 30.1–95.4% | 1 | 0.850 (n=3) | – | 1.25 (n=1) | 4.2× |"));
+  CHECK_THAT(md, Contains("| ode | 200–300 | 2 | 2/2 (100%) | 34.2–100.0% |"));
+  CHECK_THAT(md, Contains("| ode | 400–500 | 1 | 0/1 (0%) | 0.0–79.3% |"));
+}
+
+TEST_CASE("push-bisect brackets the largest survived push", "[engine]") {
+  // A short walk and a coarse tolerance keep this to a few seconds.
+  const RangesFile file = RangesFile::parse(R"({"schema": "soccerbiped.eval-ranges/1", "push-bisect": {
+      "duration": 3.5, "push_starts": [2.5], "push_duration": 0.2, "force_bracket": [0, 1600],
+      "tolerance": 200, "first_direction_deg": 180}})",
+                                            "r.json");
+  const FamilyDef& family = find_family("push-bisect");
+  BatchPlan plan;
+  plan.family = &family;
+  plan.trial = family.configure(file.section("push-bisect"), {});
+  plan.backends = {builtin_backends().names().front()};
+  plan.trials = 1;
+  const std::vector<TrialRecord> records = run_batch(plan, builtin_backends());
+  REQUIRE(records.size() == 1);
+  const TrialRecord& r = records[0];
+  CHECK(r.params["direction_deg"] == 180.0);
+  REQUIRE(r.success);
+  const double survived = *r.metrics.at("survived_force"), fell = *r.metrics.at("fall_force");
+  CHECK(survived < fell);
+  CHECK(fell - survived <= 200.0);
+  // 0 N, 1600 N, then halvings down to 200 N: 1 + 1 + 3 runs with one start each.
+  CHECK(*r.metrics.at("runs") == 5.0);
+  for (const auto& probe : r.details["probes"]) {
+    const double f = probe["force"].get<double>();
+    CHECK(probe["survived"].get<bool>() == (f <= survived));
+  }
+  CHECK(r.report["success"] == true);
+}
