@@ -1,11 +1,21 @@
 // Walk benchmarks (Google Benchmark; built, not run as tests):
+//   peak RSS of one 20 s walk scenario per engine,
 //   real-time factor of a 60 s walk per engine,
 //   walk controller compute per control tick,
-//   engine step time with zero torques vs with the walk controller.
+//   engine step time with zero torques vs with the walk controller, and the
+//   two interleaved on the same walk as the library's overhead ratio.
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
 
 #include <benchmark/benchmark.h>
 
 #include "soccerbiped/character_loader.hpp"
+#include "soccerbiped/fall_detector.hpp"
 #include "soccerbiped/walk_controller.hpp"
 #include "soccerbiped/walk_controller_loader.hpp"
 #include "soccerbiped/walk_scenario.hpp"
@@ -50,6 +60,41 @@ struct Walking {
     world->read_character_state(id, &state);
   }
 };
+
+// Peak resident set [KiB] of a child process forked here that runs `body`.
+template <typename Body>
+long child_peak_rss_kib(Body body) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    body();
+    _exit(0);
+  }
+  int status = 0;
+  rusage usage{};
+  if (pid < 0 || wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1;
+  return usage.ru_maxrss;
+}
+
+// A fresh process per measurement, so earlier benchmarks do not raise the
+// peak; a child that only exits gives the baseline the scenario adds to.
+void BM_ScenarioPeakRss(benchmark::State& state) {
+  const std::string backend = backend_arg(state);
+  long peak = 0, baseline = 0;
+  for (auto _ : state) {
+    baseline = child_peak_rss_kib([] {});
+    peak = child_peak_rss_kib([&] {
+      WalkScenario s;
+      s.backend = backend;
+      s.duration = 20.0;
+      if (run_walk_scenario(s, builtin_backends()).fell) std::exit(1);
+    });
+  }
+  if (peak < 0 || baseline < 0) state.SkipWithError("the scenario's child process failed");
+  state.counters["peak_rss_MiB"] = peak / 1024.0;
+  state.counters["baseline_rss_MiB"] = baseline / 1024.0;
+  state.counters["scenario_rss_MiB"] = (peak - baseline) / 1024.0;
+  state.SetLabel(backend);
+}
 
 void BM_WalkRealTimeFactor(benchmark::State& state) {
   const std::string backend = backend_arg(state);
@@ -97,14 +142,49 @@ void BM_StepZeroTorque(benchmark::State& state) {
   state.SetLabel(backend);
 }
 
+// Step time with and without the controller on the same walk: every block
+// of 40 controlled ticks is followed by 4 with zero torques (2 ms, too short
+// to upset the gait), so both see the same states and contacts.
+void BM_OverheadRatio(benchmark::State& state) {
+  using Clock = std::chrono::steady_clock;
+  const std::string backend = backend_arg(state);
+  auto w = std::make_unique<Walking>(backend, 2.0);
+  double with_s = 0, zero_s = 0;
+  long with_n = 0, zero_n = 0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    for (int i = 0; i < 40; ++i) w->tick(true);
+    const auto t1 = Clock::now();
+    for (int i = 0; i < 4; ++i) w->tick(false);
+    const auto t2 = Clock::now();
+    with_s += std::chrono::duration<double>(t1 - t0).count();
+    zero_s += std::chrono::duration<double>(t2 - t1).count();
+    with_n += 40;
+    zero_n += 4;
+    if (check_fall(default_character(), w->state).fell) {
+      state.PauseTiming();
+      w = std::make_unique<Walking>(backend, 2.0);
+      state.ResumeTiming();
+    }
+  }
+  const double with_us = 1e6 * with_s / static_cast<double>(with_n);
+  const double zero_us = 1e6 * zero_s / static_cast<double>(zero_n);
+  state.counters["step_with_controller_us"] = with_us;
+  state.counters["step_zero_torque_us"] = zero_us;
+  state.counters["overhead_ratio"] = with_us / zero_us;
+  state.SetLabel(backend);
+}
+
 void backends_args(benchmark::internal::Benchmark* b) {
   for (std::size_t i = 0; i < builtin_backends().names().size(); ++i) b->Arg(static_cast<int>(i));
 }
 
 }  // namespace
 
+BENCHMARK(BM_ScenarioPeakRss)->Apply(backends_args)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_WalkRealTimeFactor)->Apply(backends_args)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_ControllerTick)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StepWithController)->Apply(backends_args)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StepZeroTorque)->Apply(backends_args)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OverheadRatio)->Apply(backends_args)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
