@@ -267,7 +267,12 @@ std::vector<TrialRecord> run_batch(const BatchPlan& plan, const BackendRegistry&
         }
         for (std::size_t i = 0; i < fds.size(); ++i) {
           Worker& w = pool.workers()[i];
-          if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR)) || !w.job) continue;
+          if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+          if (!w.job) {  // an idle worker that went away: stop polling it
+            ::close(w.from_worker);
+            w.from_worker = -1;  // poll() skips negative descriptors
+            continue;
+          }
           const std::size_t k = *w.job;
           char kind = 0;
           std::string body;

@@ -1,6 +1,7 @@
 #include "summary.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -33,8 +34,10 @@ std::string median_cell(const std::vector<const TrialRecord*>& rows, const Metri
 }
 
 std::string family_table(const FamilyDef& family, const std::vector<const TrialRecord*>& records) {
+  std::string summary = family.summary;
+  if (!summary.empty()) summary[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(summary[0])));
   std::string md = fmt::format("### {}\n\n{}.\n\n| engine | trials | success | 95% CI | falls |", family.name,
-                               family.summary);
+                               summary);
   for (const Metric& m : family.metrics) md += fmt::format(" median {} |", m.label);
   md += " median real-time factor |\n|---|---|---|---|---|";
   for (std::size_t i = 0; i < family.metrics.size(); ++i) md += "---|";
@@ -64,16 +67,14 @@ std::string family_table(const FamilyDef& family, const std::vector<const TrialR
 }  // namespace
 
 std::string summary_tables(const std::vector<TrialRecord>& records) {
-  std::vector<std::string> names;
-  for (const TrialRecord& r : records)
-    if (std::find(names.begin(), names.end(), r.family) == names.end()) names.push_back(r.family);
-  std::sort(names.begin(), names.end());
+  for (const TrialRecord& r : records) find_family(r.family);  // throws for an unknown one
   std::string md;
-  for (const std::string& name : names) {
-    const FamilyDef& family = find_family(name);
+  for (const FamilyDef& family : families()) {  // in the order families() lists them
+    const std::string& name = family.name;
     std::vector<const TrialRecord*> mine;
     for (const TrialRecord& r : records)
       if (r.family == name) mine.push_back(&r);
+    if (mine.empty()) continue;
     md += (md.empty() ? "" : "\n") + family_table(family, mine);
   }
   return md;

@@ -11,7 +11,8 @@
 
 namespace soccerbiped::eval {
 
-/// Tables for every family in `records` (sorted as sort_records does).
+/// Tables for every family in `records` (sorted as sort_records does), in the
+/// order families() lists them.
 /// Throws DataError for a record of an unknown family.
 std::string summary_tables(const std::vector<TrialRecord>& records);
 
