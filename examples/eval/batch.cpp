@@ -71,6 +71,10 @@ bool read_frame(int fd, char* kind, std::string* body) {
 
 [[noreturn]] void worker_main(const BatchPlan& plan, const BackendRegistry& backends,
                               const std::vector<std::pair<std::string, int>>& jobs, int in, int out) {
+  // A worker stopped by the parent just ends; handlers the parent installed
+  // (a test framework's, say) would report a failure that is not one.
+  ::signal(SIGTERM, SIG_DFL);
+  ::signal(SIGINT, SIG_DFL);
   std::int32_t k = -1;
   while (read_all(in, &k, sizeof k) && k >= 0 && static_cast<std::size_t>(k) < jobs.size()) {
     bool sent = false;

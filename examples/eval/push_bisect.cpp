@@ -108,7 +108,7 @@ TrialResult run_trial(const BisectRanges& g, const TrialInput& in) {
   const Probe* shown = &low;
   Probe high, best;
   if (!low.survived) {
-    out.fell = true;  // even the weakest push (or none) fells the walk
+    out.fell = true;  // the walk falls even with the weakest push (or none)
     fell_at = low.force;
   } else {
     high = b.probe(g.force_bracket.upper);
