@@ -67,6 +67,7 @@ int run_command(const RunOptions& o) {
   BatchPlan plan;
   plan.family = &find_family(o.family);
   if (o.trials <= 0) throw DataError("--trials", "", fmt::format("must be > 0, got {}", o.trials));
+  if (o.trials > 1000000) throw DataError("--trials", "", fmt::format("must be <= 1000000, got {}", o.trials));
   if (o.jobs <= 0) throw DataError("--jobs", "", fmt::format("must be > 0, got {}", o.jobs));
   plan.backends = engines_of(o.backend);
   plan.shard = parse_shard(o.shard);

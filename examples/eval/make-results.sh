@@ -6,7 +6,9 @@
 #   bash examples/eval/make-results.sh [BUILD_DIR]     (default: build)
 #
 # Knobs (environment): WALK_PUSH_TRIALS (40), BISECT_DIRECTIONS (8), SEED (1),
-# JOBS (nproc), THROUGHPUT_TRIALS (8; 0 skips the throughput measurement).
+# JOBS (nproc), THROUGHPUT_TRIALS (12; 0 skips the throughput measurement),
+# THROUGHPUT_WAIT (600: seconds to wait for the 1-minute load average to fall
+# below 0.5 before measuring throughput; the loads are recorded either way).
 # The trial records (JSON lines) stay in BUILD_DIR/eval-results/.
 set -euo pipefail
 
@@ -16,7 +18,8 @@ walk_push_trials=${WALK_PUSH_TRIALS:-40}
 bisect_directions=${BISECT_DIRECTIONS:-8}
 seed=${SEED:-1}
 jobs=${JOBS:-$(nproc)}
-throughput_trials=${THROUGHPUT_TRIALS:-8}
+throughput_trials=${THROUGHPUT_TRIALS:-12}
+throughput_wait=${THROUGHPUT_WAIT:-600}
 results=$root/examples/eval/RESULTS.md
 
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
@@ -51,6 +54,8 @@ tables=$("$evaluate" merge "$work/walk-push.jsonl" "$work/push-bisect.jsonl" --o
 throughput=""
 if [ "$throughput_trials" -gt 0 ]; then
   declare -A rate
+  deadline=$((SECONDS + throughput_wait))
+  while awk '{ exit !($1 >= 0.5) }' /proc/loadavg && [ "$SECONDS" -lt "$deadline" ]; do sleep 10; done
   load_before=$(load)
   for j in 1 2; do
     t0=$(now)
