@@ -6,7 +6,7 @@
 #   bash examples/eval/make-results.sh [BUILD_DIR]     (default: build)
 #
 # Knobs (environment): WALK_PUSH_TRIALS (40), BISECT_DIRECTIONS (8), SEED (1),
-# JOBS (nproc), THROUGHPUT_TRIALS (12; 0 skips the throughput measurement),
+# JOBS (nproc), THROUGHPUT_TRIALS (30; 0 skips the throughput measurement),
 # THROUGHPUT_WAIT (600: seconds to wait for the 1-minute load average to fall
 # below 0.5 before measuring throughput; the loads are recorded either way).
 # The trial records (JSON lines) stay in BUILD_DIR/eval-results/.
@@ -18,7 +18,7 @@ walk_push_trials=${WALK_PUSH_TRIALS:-40}
 bisect_directions=${BISECT_DIRECTIONS:-8}
 seed=${SEED:-1}
 jobs=${JOBS:-$(nproc)}
-throughput_trials=${THROUGHPUT_TRIALS:-12}
+throughput_trials=${THROUGHPUT_TRIALS:-30}
 throughput_wait=${THROUGHPUT_WAIT:-600}
 results=$root/examples/eval/RESULTS.md
 
