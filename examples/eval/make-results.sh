@@ -33,7 +33,8 @@ load() { cut -d' ' -f1-3 /proc/loadavg; }
 seconds() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", b - a }'; }
 
 commit=$(git -C "$root" rev-parse --short=12 HEAD 2>/dev/null || echo unknown)
-if [ -n "$(git -C "$root" status --porcelain --untracked-files=no 2>/dev/null)" ]; then
+# The results file itself does not count as a change to what was measured.
+if [ -n "$(git -C "$root" status --porcelain --untracked-files=no -- . ':!examples/eval/RESULTS.md' 2>/dev/null)" ]; then
   commit="$commit (with uncommitted changes)"
 fi
 load_start=$(load)
