@@ -46,7 +46,7 @@ run_family() {  # family trials
   commands+=("soccerbiped-eval ${cmd[*]/#$work\//}")
   local t0; t0=$(now)
   "$evaluate" "${cmd[@]}" >/dev/null
-  timings+=("$1: $(seconds "$t0" "$(now)") s wall")
+  timings+=("$1 $(seconds "$t0" "$(now)") s")
 }
 run_family walk-push "$walk_push_trials"
 run_family push-bisect "$bisect_directions"
@@ -58,16 +58,19 @@ if [ "$throughput_trials" -gt 0 ]; then
   deadline=$((SECONDS + throughput_wait))
   while awk '{ exit !($1 >= 0.5) }' /proc/loadavg && [ "$SECONDS" -lt "$deadline" ]; do sleep 10; done
   load_before=$(load)
-  for j in 1 2; do
+  rate[1]=0
+  rate[2]=0
+  for j in 1 2 1 2; do  # interleaved, best of two: other work only ever slows a run down
     t0=$(now)
     "$evaluate" run --family walk-push --trials "$throughput_trials" --backend ode --seed "$seed" --jobs "$j" \
       >/dev/null 2>&1
-    rate[$j]=$(awk -v n="$throughput_trials" -v a="$t0" -v b="$(now)" 'BEGIN { printf "%.3f", n / (b - a) }')
+    r=$(awk -v n="$throughput_trials" -v a="$t0" -v b="$(now)" 'BEGIN { printf "%.3f", n / (b - a) }')
+    rate[$j]=$(awk -v a="${rate[$j]}" -v b="$r" 'BEGIN { print (b > a ? b : a) }')
   done
   ratio=$(awk -v a="${rate[1]}" -v b="${rate[2]}" 'BEGIN { printf "%.2f", b / a }')
-  throughput="walk-push, $throughput_trials trials on ode: ${rate[1]} trials/s with \`--jobs 1\`, ${rate[2]} trials/s \
-with \`--jobs 2\`: **${ratio}×** (load average $load_before before, $(load) after; other work on the machine \
-lowers the ratio)."
+  throughput="walk-push, $throughput_trials trials on ode, best of two runs each: ${rate[1]} trials/s with \
+\`--jobs 1\`, ${rate[2]} trials/s with \`--jobs 2\`: **${ratio}×** (load average $load_before before, $(load) \
+after; other work on the machine distorts the ratio)."
 fi
 
 {
