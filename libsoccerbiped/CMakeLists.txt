@@ -41,6 +41,7 @@ add_library(soccerbiped_core
   src/soccer_controller_loader.cpp
   src/soccer_task.cpp
   src/strike_aim.cpp
+  src/statistics.cpp
   src/walk_controller.cpp
   src/walk_controller_loader.cpp
   src/walk_scenario.cpp
