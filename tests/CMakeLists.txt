@@ -86,6 +86,7 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
     run --family dribbel --trials 2)
   sb_cli_test("eval: zero trials" ${_e} 2 "--trials: must be > 0, got 0" run --family walk-push --trials 0)
   sb_cli_test("eval: negative trials" ${_e} 2 "--trials: must be > 0, got -3" run --family walk-push --trials -3)
+  sb_cli_test("eval: too many trials" ${_e} 2 "--trials: must be <= 1000000" run --family walk-push --trials 2000000)
   sb_cli_test("eval: unreadable ranges file" ${_e} 2 "/no/such/ranges.json: cannot open file for reading"
     ${_wp} --ranges /no/such/ranges.json)
   sb_cli_test("eval: invalid ranges file" ${_e} 2 "bad_ranges.json: /walk-push/force: lower 700 > upper 100"
