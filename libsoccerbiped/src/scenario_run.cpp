@@ -257,8 +257,6 @@ void ScenarioRun::step() {
           r_.goal->time = now;
           r_.goal->crossing = c->p_W;
           r_.goal->lateral_miss = c->along;
-          if (br.first_touch_time && now > *br.first_touch_time)
-            br.mean_speed_after_first_touch = 0.0;  // filled in finish_report from the samples
           if (task_) task_->finish();
         }
       }

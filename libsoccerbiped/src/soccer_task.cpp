@@ -72,6 +72,8 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
   const Eigen::Vector2d g = approach_.line_W;
   const Eigen::Vector2d n(-g.y(), g.x());
   const Side swing = walk.swing_side();
+  // The swing foot's lateral direction: left of the heading the walk steers to.
+  const Eigen::Vector2d left(-std::sin(walk.heading_reference()), std::cos(walk.heading_reference()));
 
   // Kicks, and the dribble's taps when they are gentle kicks.
   const bool striker = skill_ == SoccerSkill::kKick || (skill_ == SoccerSkill::kDribble && def_.dribble.kick_taps);
@@ -171,8 +173,6 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
       const BodyState& toe = s.bodies[toe_body_[static_cast<int>(k.leg)]];
       k.foot_speed = toe.v_WB.norm();
       k.contact_p_W = ball.p_WBl;
-      const Eigen::Vector2d fwd(std::cos(walk.heading_reference()), std::sin(walk.heading_reference()));
-      const Eigen::Vector2d left(-fwd.y(), fwd.x());
       k.contact_offset = (toe.p_WB.head<2>() - ball.p_WBl.head<2>()).dot(left);
     }
     if (kick_.observe_contact(leg_touch)) kicked_ = true;
@@ -203,8 +203,6 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
     case TaskPhase::kKick: {
       c.speed = def_.kick.approach_speed;
       const KickRecord& k = kicks_.back();
-      const Eigen::Vector2d fwd(std::cos(walk.heading_reference()), std::sin(walk.heading_reference()));
-      const Eigen::Vector2d left(-fwd.y(), fwd.x());
       const Eigen::Vector2d toe = s.bodies[toe_body_[static_cast<int>(k.leg)]].p_WB.head<2>();
       const double error_y = (ball.p_WBl.head<2>() - toe).dot(left) + k.strike.offset;
       c.swing = kick_.adjust(walk.phase(), error_y);
@@ -222,8 +220,6 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
         if (tap_this_step_ && !touching_) {
           // Aim the tapping toe at the ball's centre, across the line only as far as the limit.
           a.duration_scale = def_.dribble.tap_duration_scale;
-          const Eigen::Vector2d fwd(std::cos(walk.heading_reference()), std::sin(walk.heading_reference()));
-          const Eigen::Vector2d left(-fwd.y(), fwd.x());
           const Eigen::Vector2d toe = s.bodies[toe_body_[static_cast<int>(swing)]].p_WB.head<2>();
           const StrikePoint strike = choose_strike_point(ball.p_WBl.head<2>(), ball_.radius, walk.heading_reference(),
                                                          target_W_, def_.kick.strike_offset_per_rad,

@@ -1,19 +1,10 @@
 #include "soccerbiped/walk_scenario.hpp"
 
-#include "soccerbiped/scenario_run.hpp"
-
-#include <chrono>
 #include <cmath>
-#include <fstream>
 
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "soccerbiped/character_loader.hpp"
-#include "soccerbiped/data_error.hpp"
-#include "soccerbiped/fall_detector.hpp"
-#include "soccerbiped/heading.hpp"
-#include "soccerbiped/walk_controller_loader.hpp"
+#include "soccerbiped/scenario_run.hpp"
 
 namespace soccerbiped {
 namespace {

@@ -84,7 +84,6 @@ class ScenarioRun {
   std::optional<double> kick_contact_time_;
   std::size_t kicks_recorded_ = 0;
   std::optional<double> ball_rest_time_;
-  double ball_speed_sum_start_ = 0.0;
   std::vector<Push> live_pushes_;
   std::chrono::steady_clock::time_point wall_start_;
   double wall_ = 0.0;
