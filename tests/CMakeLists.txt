@@ -95,7 +95,7 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
   sb_cli_test("dribble: ball inside the biped" ${_d} 2 "is inside the biped" --ball 0,0.2)
   set(_e soccerbiped-eval)
   set(_wp run --family walk-push --trials 2)
-  sb_cli_test("eval: unknown family" ${_e} 2 "unknown family 'dribbel' \\(known: walk-push, push-bisect, kick, kick-distance, dribble, moving-ball\\)"
+  sb_cli_test("eval: unknown family" ${_e} 2 "unknown family 'dribbel' \\(known: walk-push, push-bisect, kick, kick-long, kick-aim, kick-distance, dribble, moving-ball\\)"
     run --family dribbel --trials 2)
   sb_cli_test("eval: zero trials" ${_e} 2 "--trials: must be > 0, got 0" run --family walk-push --trials 0)
   sb_cli_test("eval: negative trials" ${_e} 2 "--trials: must be > 0, got -3" run --family walk-push --trials -3)

@@ -17,6 +17,8 @@ FamilyDef push_bisect_family();
 /// The soccer skills (soccer_families.cpp): a penalty kick from a random start,
 /// an open-field kick of a commanded distance, a dribble, a rolling ball.
 FamilyDef kick_family();
+FamilyDef kick_long_family();
+FamilyDef kick_aim_family();
 FamilyDef kick_distance_family();
 FamilyDef dribble_family();
 FamilyDef moving_ball_family();

@@ -6,7 +6,7 @@
 #   bash examples/eval/make-results.sh [BUILD_DIR]     (default: build)
 #
 # Knobs (environment): WALK_PUSH_TRIALS (40), BISECT_DIRECTIONS (8), KICK_TRIALS (50),
-# KICK_DISTANCE_TRIALS (20), DRIBBLE_TRIALS (50), MOVING_BALL_TRIALS (20), SEED (1),
+# KICK_LONG_TRIALS (20), KICK_AIM_TRIALS (20), KICK_DISTANCE_TRIALS (20), DRIBBLE_TRIALS (50), MOVING_BALL_TRIALS (20), SEED (1),
 # JOBS (nproc), THROUGHPUT_TRIALS (30; 0 skips the throughput measurement),
 # THROUGHPUT_WAIT (600: seconds to wait for the 1-minute load average to fall
 # below 0.5 before measuring throughput; the loads are recorded either way).
@@ -19,6 +19,8 @@ walk_push_trials=${WALK_PUSH_TRIALS:-40}
 bisect_directions=${BISECT_DIRECTIONS:-8}
 kick_trials=${KICK_TRIALS:-50}
 kick_distance_trials=${KICK_DISTANCE_TRIALS:-20}
+kick_long_trials=${KICK_LONG_TRIALS:-20}
+kick_aim_trials=${KICK_AIM_TRIALS:-20}
 dribble_trials=${DRIBBLE_TRIALS:-50}
 moving_ball_trials=${MOVING_BALL_TRIALS:-20}
 seed=${SEED:-1}
@@ -56,10 +58,12 @@ run_family() {  # family trials
 run_family walk-push "$walk_push_trials"
 run_family push-bisect "$bisect_directions"
 run_family kick "$kick_trials"
+run_family kick-long "$kick_long_trials"
+run_family kick-aim "$kick_aim_trials"
 run_family kick-distance "$kick_distance_trials"
 run_family dribble "$dribble_trials"
 run_family moving-ball "$moving_ball_trials"
-tables=$("$evaluate" merge "$work/walk-push.jsonl" "$work/push-bisect.jsonl" "$work/kick.jsonl" \
+tables=$("$evaluate" merge "$work/walk-push.jsonl" "$work/push-bisect.jsonl" "$work/kick.jsonl" "$work/kick-long.jsonl" "$work/kick-aim.jsonl" \
   "$work/kick-distance.jsonl" "$work/dribble.jsonl" "$work/moving-ball.jsonl" --out "$work/all.jsonl")
 
 throughput=""

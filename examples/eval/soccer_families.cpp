@@ -162,6 +162,20 @@ FamilyDef kick_family() {
                        ScenarioSkill::kKick, false);
 }
 
+FamilyDef kick_long_family() {
+  return soccer_family("kick-long",
+                       "a long kick: as kick, with the goal 20 m beyond the ball; success = goal, no fall, still "
+                       "walking 3 s after the kick",
+                       ScenarioSkill::kKick, false);
+}
+
+FamilyDef kick_aim_family() {
+  return soccer_family("kick-aim",
+                       "an aimed kick: as kick, into a goal 2 m wide; success = goal, no fall, still walking 3 s "
+                       "after the kick",
+                       ScenarioSkill::kKick, false);
+}
+
 FamilyDef kick_distance_family() {
   return soccer_family("kick-distance",
                        "an open-field kick of a commanded distance; success = the ball stops within ±20% of it, "

@@ -7,6 +7,15 @@
 #include "soccerbiped/heading.hpp"
 
 namespace soccerbiped {
+namespace {
+// Full speed while facing roughly where we go, down to turn_speed while facing far away.
+double speed_for_turn(const ApproachDef& d, double turn, double speed) {
+  if (turn <= d.turn_slow.x()) return speed;
+  if (turn >= d.turn_slow.y()) return std::min(speed, d.turn_speed);
+  const double u = (turn - d.turn_slow.x()) / (d.turn_slow.y() - d.turn_slow.x());
+  return std::min(speed, speed + u * (d.turn_speed - speed));
+}
+}  // namespace
 
 ApproachOutput BallApproach::update(const Eigen::Vector2d& p_WCom, const Eigen::Vector2d& v_WCom, double heading,
                                     const Eigen::Vector2d& p_WBall,
@@ -79,7 +88,7 @@ ApproachOutput BallApproach::update(const Eigen::Vector2d& p_WCom, const Eigen::
       out.heading = line_heading - std::clamp(0.7 * predicted, -0.8, 0.8);
     }
     const double turn = std::abs(wrap_angle(out.heading - heading));
-    out.speed = turn > 1.2 ? 0.3 : out.distance < def_.near_distance ? def_.near_speed : def_.speed;
+    out.speed = speed_for_turn(def_, turn, out.distance < def_.near_distance ? def_.near_speed : def_.speed);
     return out;
   }
   // Level with or ahead of the ball: pass it on the side we are on; else head
@@ -102,7 +111,7 @@ ApproachOutput BallApproach::update(const Eigen::Vector2d& p_WCom, const Eigen::
     out.heading = heading + (ball_left >= 0.0 ? -0.8 : 0.8);
   // Slow down while facing far from where we go, so the turn happens on the spot.
   const double turn = std::abs(wrap_angle(out.heading - heading));
-  out.speed = turn > 1.2 ? 0.3 : def_.speed;
+  out.speed = speed_for_turn(def_, turn, def_.speed);
   out.lateral_speed = 0.0;
   return out;
 }

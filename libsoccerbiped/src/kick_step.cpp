@@ -16,7 +16,7 @@ void KickStep::begin(double strength) {
   stage_ = Stage::kSwing;
 }
 
-SwingAdjust KickStep::adjust(double phase, double foot_error_y) const {
+SwingAdjust KickStep::adjust(double phase, double foot_error_y, double foot_error_rate_y) const {
   SwingAdjust a;
   a.wait_for_touchdown = true;
   a.torso_without_load = true;
@@ -31,7 +31,7 @@ SwingAdjust KickStep::adjust(double phase, double foot_error_y) const {
   a.knee = strength_ * bump(def_.knee_bump, def_.knee_bump_phase, def_.knee_bump_width, phase);
   if (phase > def_.knee_snap_phase) a.knee_max = def_.knee_snap_max;
   if (def_.kick_knee_gains.size() == 2) a.knee_gains = PdGains{def_.kick_knee_gains[0], def_.kick_knee_gains[1]};
-  a.hip_roll = std::clamp(def_.aim_gain * foot_error_y, -def_.aim_limit, def_.aim_limit);
+  a.hip_roll = std::clamp(def_.aim_gain * (foot_error_y + def_.aim_lead * foot_error_rate_y), -def_.aim_limit, def_.aim_limit);
   return a;
 }
 

@@ -274,6 +274,8 @@ void ScenarioRun::step() {
         r_.kick->leg = k.leg == Side::kLeft ? "left" : "right";
         r_.kick->strike_point = k.strike;
         r_.kick->contact_offset = k.contact_offset;
+        r_.kick->toe_yaw = k.toe_yaw;
+        r_.kick->toe_motion_direction = k.toe_motion_direction;
         r_.kick->commanded_distance = sc_.kick_distance;
         r_.kick->attempt = static_cast<int>(kicks_recorded_);
       }

@@ -67,6 +67,8 @@ void read_approach(const JsonNode& n, ApproachDef* a) {
   non_negative(n, "heading_gain", &a->heading_gain);
   non_negative(n, "max_heading_offset", &a->max_heading_offset);
   positive(n, "intercept_speed", &a->intercept_speed);
+  range(n, "turn_slow", &a->turn_slow);
+  non_negative(n, "turn_speed", &a->turn_speed);
   non_negative(n, "stop_distance", &a->stop_distance);
   positive(n, "stop_cross_error", &a->stop_cross_error);
   non_negative(n, "stop_lateral_speed", &a->stop_lateral_speed);
@@ -117,8 +119,10 @@ void read_kick(const JsonNode& n, KickDef* k) {
   }
   non_negative(n, "aim_gain", &k->aim_gain);
   non_negative(n, "aim_limit", &k->aim_limit);
+  non_negative(n, "aim_lead", &k->aim_lead);
   non_negative(n, "strike_offset_per_rad", &k->strike_offset_per_rad);
   non_negative(n, "max_strike_offset", &k->max_strike_offset);
+  number(n, "inward_launch_bias", &k->inward_launch_bias);
   gains(n, "post_hip_gains", &k->post_hip);
   gains(n, "post_knee_gains", &k->post_knee);
   if (n.has("post_kick_steps")) {

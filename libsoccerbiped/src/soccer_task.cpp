@@ -109,6 +109,12 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
       if (length > 0.15 && length < 0.9) step_length_ += 0.3 * (length - step_length_);
     }
     last_stance_ankle_W_ = stance_ankle_now;
+    if (last_touchdown_time_ >= 0.0) step_time_ = t - last_touchdown_time_;
+    last_touchdown_time_ = t;
+    // The next step's length if the walker keeps its pace: the running mean
+    // lags when it speeds up out of a turn and the kick window is missed.
+    const double v_along = s.v_WCom.head<2>().dot(g);
+    const double next_step = v_along > 0.2 && step_time_ > 0.0 ? std::clamp(v_along * step_time_, 0.2, 0.7) : step_length_;
     if (!first && phase_ != TaskPhase::kDone && phase_ != TaskPhase::kRecover) {
       const Eigen::Vector2d stance_ankle = s.joints[walk.ankle_joint(walk.stance())].anchor_W.head<2>();
       const Eigen::Vector2d swing_ankle = s.joints[walk.ankle_joint(swing)].anchor_W.head<2>();
@@ -130,7 +136,10 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
         KickRecord k;
         k.start_time = t;
         k.leg = swing;
-        k.strike = choose_strike_point(b, ball_.radius, walk.heading_reference(), target_W_,
+        // A centred strike sends the ball a little inward of the foot (measured):
+        // the strike point is chosen from where a centred strike would send it.
+        const double inward = swing == Side::kRight ? def_.kick.inward_launch_bias : -def_.kick.inward_launch_bias;
+        k.strike = choose_strike_point(b, ball_.radius, walk.heading_reference() + inward, target_W_,
                                        def_.kick.strike_offset_per_rad, def_.kick.max_strike_offset);
         kicks_.push_back(k);
         phase_ = TaskPhase::kKick;
@@ -146,9 +155,9 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
         const int min_steps = lands_as_support ? 1 : 2;
         if (to_go > 0.0) {
           const int parity = def_.kick.leg == "auto" ? 1 : 2;
-          const int extra = std::max(0, static_cast<int>(std::lround((to_go / step_length_ - min_steps) / parity)));
+          const int extra = std::max(0, static_cast<int>(std::lround((to_go / next_step - min_steps) / parity)));
           const double steps = min_steps + parity * extra;
-          stride_scale_ = std::clamp(to_go / (steps * step_length_), 0.75, 1.25);
+          stride_scale_ = std::clamp(to_go / (steps * next_step), 0.75, 1.25);
         } else {
           stride_scale_ = 0.75;
         }
@@ -174,6 +183,8 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
       k.foot_speed = toe.v_WB.norm();
       k.contact_p_W = ball.p_WBl;
       k.contact_offset = (toe.p_WB.head<2>() - ball.p_WBl.head<2>()).dot(left);
+      k.toe_yaw = heading_of(toe.q_WB);
+      k.toe_motion_direction = std::atan2(toe.v_WB.y(), toe.v_WB.x());
     }
     if (kick_.observe_contact(leg_touch)) kicked_ = true;
   }
@@ -203,9 +214,10 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
     case TaskPhase::kKick: {
       c.speed = def_.kick.approach_speed;
       const KickRecord& k = kicks_.back();
-      const Eigen::Vector2d toe = s.bodies[toe_body_[static_cast<int>(k.leg)]].p_WB.head<2>();
-      const double error_y = (ball.p_WBl.head<2>() - toe).dot(left) + k.strike.offset;
-      c.swing = kick_.adjust(walk.phase(), error_y);
+      const BodyState& toe = s.bodies[toe_body_[static_cast<int>(k.leg)]];
+      const double error_y = (ball.p_WBl.head<2>() - toe.p_WB.head<2>()).dot(left) + k.strike.offset;
+      const double error_rate_y = (ball.v_WBl.head<2>() - toe.v_WB.head<2>()).dot(left);
+      c.swing = kick_.adjust(walk.phase(), error_y, error_rate_y);
       break;
     }
     case TaskPhase::kDribble:

@@ -85,6 +85,8 @@ std::string report_to_json(const ScenarioReport& r) {
                                    {"point", {k.strike_point.p_W.x(), k.strike_point.p_W.y()}},
                                    {"measured_offset", k.contact_offset}}},
                  {"launch_direction", k.launch_direction},
+                 {"toe_yaw", k.toe_yaw},
+                 {"toe_motion_direction", k.toe_motion_direction},
                  {"rest_distance", opt(k.rest_distance)},
                  {"commanded_distance", opt(k.commanded_distance)},
                  {"walking_after", k.walking_after},

@@ -26,7 +26,7 @@ class KickStep {
   void begin(double strength);
   /// Swing changes for this tick. `phase` is the step phase; `foot_error_y` the
   /// strike point's lateral position minus the swing toe's, heading frame, + left [m].
-  SwingAdjust adjust(double phase, double foot_error_y) const;
+  SwingAdjust adjust(double phase, double foot_error_y, double foot_error_rate_y = 0.0) const;
   /// Feed whether the kicking leg touches the ball this tick; returns true on
   /// the tick the contact ends (the ball has left the foot).
   bool observe_contact(bool leg_touches_ball);

@@ -38,6 +38,11 @@ struct ApproachDef {
   double heading_gain = 0.8;       ///< heading offset per metre of cross-track error [rad/m]
   double max_heading_offset = 0.4; ///< [rad]
   double intercept_speed = 0.8;    ///< walker speed assumed when predicting a rolling ball [m/s]
+  /// Turning first: the speed falls linearly from full at a heading error of
+  /// turn_slow.x() to turn_speed at turn_slow.y() [rad], so a walker facing
+  /// away turns near the spot instead of on a wide arc past the line.
+  Eigen::Vector2d turn_slow{1.2, 1.2};
+  double turn_speed = 0.3;         ///< [m/s]
   /// Within this distance of the ball and off the lane by more than
   /// stop_cross_error [m], walk on the spot, face along the line and side-step
   /// (0: never): a walker that turns no tighter than ~1 m cannot loop round a ball at its feet.
@@ -89,10 +94,16 @@ struct KickDef {
   std::vector<double> kick_knee_gains{450.0, 45.0};  ///< kp, kd during the strike
   /// Coronal aim: hip roll per metre of foot-to-strike-point lateral error, and its limit.
   double aim_gain = 4.0, aim_limit = 0.25;
+  /// Look-ahead of the aim [s]: the error aimed at is e + lead·de/dt, so the
+  /// hip's lag does not leave the toe overshooting or short at contact.
+  double aim_lead = 0.0;
   /// Lateral strike offset per radian of wanted deflection [m/rad] (strike the
   /// ball's right side to send it left): about 1/5.4 per the soccer spike.
   double strike_offset_per_rad = 0.18;
   double max_strike_offset = 0.04; ///< [m]
+  /// How far inward of the foot's direction a centred strike sends the ball
+  /// (a right foot sends it left) [rad]; the strike point corrects for it.
+  double inward_launch_bias = 0.0;
   /// After the ball leaves the foot: plain walking targets with these gains until touch-down.
   PdGains post_hip{800.0, 60.0}, post_knee{600.0, 40.0};
   int post_kick_steps = 3;         ///< walking steps counted as recovery

@@ -33,6 +33,8 @@ struct KickRecord {
   StrikePoint strike;                ///< the planned strike point
   std::optional<Eigen::Vector3d> contact_p_W;  ///< where the foot met the ball: the ball centre then [m]
   double contact_offset = 0.0;       ///< measured: toe centre's lateral offset from the ball centre, + left [m]
+  double toe_yaw = 0.0;              ///< the toe's heading at contact [rad], W
+  double toe_motion_direction = 0.0; ///< heading of the toe's horizontal velocity at contact [rad], W
   Side leg = Side::kRight;
 };
 
@@ -90,6 +92,8 @@ class SoccerTask {
   int last_steps_ = -1;
   double stride_scale_ = 1.0;      ///< duration scale of this step (kick: stride adjustment)
   double step_length_ = 0.45;      ///< running estimate of one step's length [m]
+  double step_time_ = 0.0;         ///< duration of the last step [s]
+  double last_touchdown_time_ = -1.0;
   std::optional<Eigen::Vector2d> last_stance_ankle_W_;
   int recover_steps_left_ = 0;
   bool tap_this_step_ = false;

@@ -133,6 +133,8 @@ struct KickReport {
   StrikePoint strike_point;   ///< planned
   double contact_offset = 0.0;  ///< measured toe offset from the ball centre, + left [m]
   double launch_direction = 0.0;  ///< ball velocity heading right after the kick [rad]
+  double toe_yaw = 0.0;           ///< kicking toe's heading at contact [rad]
+  double toe_motion_direction = 0.0;  ///< heading of the toe's horizontal velocity at contact [rad]
   std::optional<double> rest_distance;  ///< kick point to where the ball came to rest [m]
   std::optional<double> commanded_distance;  ///< [m]
   bool walking_after = false; ///< no fall in the linger time after the kick
