@@ -1,6 +1,7 @@
 // Scenario tests of the soccer skills on every backend: the real walk, the
 // approach, the kick and the dribble, asserting outcomes (never wall time).
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -70,8 +71,48 @@ TEST_CASE("kicks from varied starts score without a fall", "[scenario][soccer]")
     CHECK_FALSE(r.fell);
     scored += r.success ? 1 : 0;
   }
-  // What this controller achieves today (see the kick issue's note); the bar is 90%.
-  CHECK(scored >= 4);
+  // The bar is 90%: on this subset, every one.
+  CHECK(scored == static_cast<int>(starts.size()));
+}
+
+TEST_CASE("long kicks: the goal 20 m beyond the ball, ball faster than 8 m/s", "[scenario][soccer]") {
+  // Trials 0–3 of the eval family kick-long (seed 1).
+  const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> starts = {
+      {{3.335, -2.303}, {20.990, -11.699}}, {{2.303, -3.565}, {13.081, -20.413}},
+      {{1.501, -1.596}, {14.067, -17.155}}, {{1.760, -2.252}, {13.392, -18.522}}};
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  std::vector<double> speeds;
+  for (const auto& [ball, goal] : starts) {
+    const ScenarioReport r = run_walk_scenario(kick(backend, ball, goal), backends());
+    INFO("ball " << ball.transpose() << " goal " << goal.transpose());
+    CHECK_FALSE(r.fell);
+    CHECK(r.success);
+    REQUIRE(r.kick);
+    speeds.push_back(r.kick->ball_speed);
+  }
+  std::sort(speeds.begin(), speeds.end());
+  CHECK(0.5 * (speeds[1] + speeds[2]) >= 8.0);  // the median
+}
+
+TEST_CASE("aimed kicks into a 2 m wide goal at 11 m", "[scenario][soccer]") {
+  // Trials 0–5 of the eval family kick-aim (seed 1).
+  const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> starts = {
+      {{2.353, -1.590}, {10.197, -9.302}}, {{2.017, -2.067}, {10.329, -9.272}}, {{3.092, 0.788}, {13.960, 2.484}},
+      {{3.082, -3.046}, {9.680, -11.847}}, {{3.056, 2.387}, {13.296, 6.404}},   {{3.048, -2.044}, {12.412, -7.816}}};
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  int hits = 0;
+  for (const auto& [ball, goal] : starts) {
+    WalkScenario s = kick(backend, ball, goal);
+    s.goal->width = 2.0;
+    const ScenarioReport r = run_walk_scenario(s, backends());
+    INFO("ball " << ball.transpose() << " goal " << goal.transpose());
+    CHECK_FALSE(r.fell);
+    hits += r.success ? 1 : 0;
+  }
+  // What the aim achieves (median miss about 0.5 m over 20 trials): not yet the target.
+  CHECK(hits >= 4);
 }
 
 TEST_CASE("the default dribble: ball 1.5 m ahead, goal 20 m beyond it", "[scenario][soccer]") {

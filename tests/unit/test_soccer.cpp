@@ -169,6 +169,16 @@ TEST_CASE("the kick step flexes hip and knee, snaps the knee, aims, then holds t
   // Aim: 4 rad/m of lateral error, limited.
   CHECK(kick.adjust(0.3, 0.02).hip_roll == Approx(0.08));
   CHECK(kick.adjust(0.3, -1.0).hip_roll == Approx(-def.aim_limit));
+  // With a look-ahead the aim acts on where the error is going: closing at
+  // 0.5 m/s with 0.035 s lead, 2 cm of error is aimed as 2.25 cm, and a toe
+  // sweeping across the ball is braked before it gets there.
+  KickDef lead_def;
+  lead_def.aim_lead = 0.035;
+  KickStep lead(lead_def);
+  lead.begin(1.0);
+  CHECK(lead.adjust(0.3, 0.02, 0.5).hip_roll == Approx(4.0 * (0.02 + 0.035 * 0.5)));
+  CHECK(lead.adjust(0.3, 0.01, -1.0).hip_roll < 0.0);
+  CHECK(kick.adjust(0.3, 0.01, -1.0).hip_roll == Approx(0.04));  // no lead: the rate is ignored
   // Half strength halves the bumps.
   kick.begin(0.5);
   CHECK(kick.adjust(def.hip_bump_phase, 0.0).hip_pitch == Approx(0.5 * def.hip_bump));
@@ -212,6 +222,22 @@ TEST_CASE("the approach: behind the ball on its line, walk on; off it, side-step
   CHECK(std::abs(ahead.heading) > 1.5);
 }
 
+TEST_CASE("the approach slows down to turn: full speed facing its way, turn speed facing away") {
+  ApproachDef def;
+  def.turn_slow = {0.5, 1.2};
+  def.turn_speed = 0.3;
+  const BallApproach approach(def, BallParams{});
+  const Eigen::Vector2d ball(3.0, 0.0), target(14.0, 0.0), still(0.0, 0.0);
+  const Eigen::Vector2d walker(1.0, 0.0);
+  const double facing = approach.update(walker, still, 0.0, ball, still, target, 0.0).speed;
+  const double askew = approach.update(walker, still, 0.85, ball, still, target, 0.0).speed;
+  const double away = approach.update(walker, still, 1.5, ball, still, target, 0.0).speed;
+  CHECK(facing == Approx(def.speed));
+  CHECK(away == Approx(def.turn_speed));
+  // Half-way through the band: half-way between the speeds.
+  CHECK(askew == Approx(0.5 * (def.speed + def.turn_speed)).margin(0.02));
+}
+
 TEST_CASE("skill files: the built-in ones load; bad values name file, path and reason") {
   const SoccerControllerDef kick = default_kick_controller();
   CHECK(kick.name == "kick");
@@ -227,4 +253,10 @@ TEST_CASE("skill files: the built-in ones load; bad values name file, path and r
   CHECK_THAT(error_of(R"({"schema": "soccerbiped.soccer/1",
                           "kick": {"strength_by_distance": [[10, 1.0], [5, 0.5]]}})"),
              Equals("kick.json: /kick/strength_by_distance/1: distances must increase"));
+  CHECK_THAT(error_of(R"({"schema": "soccerbiped.soccer/1", "approach": {"turn_slow": [1.2, 0.5]}})"),
+             Equals("kick.json: /approach/turn_slow: lower 1.2 >= upper 0.5"));
+  CHECK_THAT(error_of(R"({"schema": "soccerbiped.soccer/1", "kick": {"aim_lead": -0.1}})"),
+             Contains("kick.json: /kick/aim_lead: "));
+  CHECK(kick.kick.aim_lead > 0.0);
+  CHECK(kick.kick.inward_launch_bias > 0.0);
 }
