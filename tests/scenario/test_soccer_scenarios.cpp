@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -113,6 +114,36 @@ TEST_CASE("aimed kicks into a 2 m wide goal at 11 m", "[scenario][soccer]") {
   }
   // What the aim achieves (median miss about 0.5 m over 20 trials): not yet the target.
   CHECK(hits >= 4);
+}
+
+TEST_CASE("dribbles from varied starts score without a fall", "[scenario][soccer]") {
+  // Trials 0–5 of the eval family dribble (--seed 1), with their run seeds:
+  // ball 1–3 m away within ±90°, goal 15–25 m beyond it within ±30° of the biped's facing.
+  struct Start {
+    Eigen::Vector2d ball, goal;
+    std::uint32_t seed;
+  };
+  const std::vector<Start> starts = {{{1.451, -0.685}, {24.105, -6.264}, 2701753470u},
+                                     {{0.972, -2.011}, {16.469, 6.306}, 2941674639u},
+                                     {{2.133, -1.277}, {17.276, -0.121}, 3685619865u},
+                                     {{1.014, -0.412}, {21.212, 4.296}, 2182214513u},
+                                     {{0.648, -2.697}, {18.211, -2.041}, 3650098656u},
+                                     {{0.950, -0.849}, {18.839, 6.200}, 2100294601u}};
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  int scored = 0, falls = 0;
+  for (const Start& start : starts) {
+    WalkScenario sc = dribble(backend, start.ball, start.goal);
+    sc.seed = start.seed;
+    const ScenarioReport r = run_walk_scenario(sc, backends());
+    falls += r.fell ? 1 : 0;
+    scored += r.success ? 1 : 0;
+  }
+  // What the dribble achieves (78–88% over 50 starts, 0–2% falls); the issue's
+  // bar is 90% without a fall. (The coordinates are the trials' rounded to 1 mm:
+  // the runs are chaotic, so these are six new starts, not replays.)
+  CHECK(scored >= 4);
+  CHECK(falls <= 1);
 }
 
 TEST_CASE("the default dribble: ball 1.5 m ahead, goal 20 m beyond it", "[scenario][soccer]") {
