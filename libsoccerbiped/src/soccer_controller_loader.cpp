@@ -123,6 +123,7 @@ void read_kick(const JsonNode& n, KickDef* k) {
   non_negative(n, "strike_offset_per_rad", &k->strike_offset_per_rad);
   non_negative(n, "max_strike_offset", &k->max_strike_offset);
   number(n, "inward_launch_bias", &k->inward_launch_bias);
+  unit_interval(n, "paced_step_weight", &k->paced_step_weight);
   gains(n, "post_hip_gains", &k->post_hip);
   gains(n, "post_knee_gains", &k->post_knee);
   if (n.has("post_kick_steps")) {

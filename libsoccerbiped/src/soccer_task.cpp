@@ -115,7 +115,8 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
     // lags when it speeds up out of a turn and the kick window is missed.
     const double v_along = s.v_WCom.head<2>().dot(g);
     const double paced = v_along > 0.2 && step_time_ > 0.0 ? std::clamp(v_along * step_time_, 0.2, 0.7) : step_length_;
-    const double next_step = skill_ == SoccerSkill::kKick ? paced : 0.5 * (paced + step_length_);
+    const double w = def_.kick.paced_step_weight;
+    const double next_step = w * paced + (1.0 - w) * step_length_;
     if (!first && phase_ != TaskPhase::kDone && phase_ != TaskPhase::kRecover) {
       const Eigen::Vector2d stance_ankle = s.joints[walk.ankle_joint(walk.stance())].anchor_W.head<2>();
       const Eigen::Vector2d swing_ankle = s.joints[walk.ankle_joint(swing)].anchor_W.head<2>();

@@ -104,6 +104,9 @@ struct KickDef {
   /// How far inward of the foot's direction a centred strike sends the ball
   /// (a right foot sends it left) [rad]; the strike point corrects for it.
   double inward_launch_bias = 0.0;
+  /// Stride adjustment predicts the next step as this share of "current pace ×
+  /// last step time" plus the rest of the running mean step length [0, 1].
+  double paced_step_weight = 1.0;
   /// After the ball leaves the foot: plain walking targets with these gains until touch-down.
   PdGains post_hip{800.0, 60.0}, post_knee{600.0, 40.0};
   int post_kick_steps = 3;         ///< walking steps counted as recovery
