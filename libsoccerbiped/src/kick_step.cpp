@@ -44,7 +44,8 @@ bool KickStep::observe_contact(bool leg_touches_ball) {
   return false;
 }
 
-double kick_strength_for_distance(const KickDef& def, double distance) {
+double kick_strength_for_distance(const KickDef& def, double distance_commanded, double com_speed) {
+  const double distance = distance_commanded * std::exp(-def.distance_speed_gain * (com_speed - def.reference_speed));
   const auto& t = def.strength_by_distance;
   if (t.empty()) return 1.0;
   if (distance <= t.front().x()) return t.front().y();

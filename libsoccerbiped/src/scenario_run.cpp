@@ -271,6 +271,8 @@ void ScenarioRun::step() {
         r_.kick.emplace();
         r_.kick->time = *k.contact_time;
         r_.kick->foot_speed = k.foot_speed;
+        r_.kick->strength = k.strength;
+        r_.kick->com_speed = k.com_speed;
         r_.kick->leg = k.leg == Side::kLeft ? "left" : "right";
         r_.kick->strike_point = k.strike;
         r_.kick->contact_offset = k.contact_offset;

@@ -139,6 +139,8 @@ void read_kick(const JsonNode& n, KickDef* k) {
   positive(n, "max_cross_error", &k->max_cross_error);
   positive(n, "max_heading_error", &k->max_heading_error);
   positive(n, "goal_distance_factor", &k->goal_distance_factor);
+  positive(n, "reference_speed", &k->reference_speed);
+  non_negative(n, "distance_speed_gain", &k->distance_speed_gain);
   if (n.has("strength_by_distance")) {
     const JsonNode t = n.at("strength_by_distance");
     const std::size_t count = t.array_size();

@@ -132,11 +132,15 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
           std::abs(lateral) <= def_.kick.lateral_window && ball.v_WBl.head<2>().norm() < 0.5) {
         const double distance =
             kick_distance_ ? *kick_distance_ : def_.kick.goal_distance_factor * (target_W_ - b).norm();
-        kick_.begin(skill_ == SoccerSkill::kKick ? kick_strength_for_distance(def_.kick, distance)
-                                                 : def_.dribble.tap_strength);
+        const double strength = skill_ == SoccerSkill::kKick
+                                    ? kick_strength_for_distance(def_.kick, distance, v_along)
+                                    : def_.dribble.tap_strength;
+        kick_.begin(strength);
         if (skill_ == SoccerSkill::kDribble) ++taps_;
         KickRecord k;
         k.start_time = t;
+        k.strength = strength;
+        k.com_speed = v_along;
         k.leg = swing;
         // A centred strike sends the ball a little inward of the foot (measured):
         // the strike point is chosen from where a centred strike would send it.

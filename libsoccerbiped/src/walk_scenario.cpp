@@ -80,6 +80,8 @@ std::string report_to_json(const ScenarioReport& r) {
     j["kick"] = {{"time", k.time},
                  {"ball_speed", k.ball_speed},
                  {"foot_speed", k.foot_speed},
+                 {"strength", k.strength},
+                 {"com_speed", k.com_speed},
                  {"leg", k.leg},
                  {"strike_point", {{"offset", k.strike_point.offset},
                                    {"point", {k.strike_point.p_W.x(), k.strike_point.p_W.y()}},

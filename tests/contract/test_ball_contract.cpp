@@ -131,3 +131,52 @@ TEST_CASE("a ball rolled into a static box bounces back, and the contact is repo
   CHECK(end.p_WBl.x() < 1.5);                 // and came back
   CHECK(end.v_WBl.x() < 0.0);
 }
+
+namespace {
+
+// A kicked ball: it leaves the foot with backspin and a small hop.
+struct Launch {
+  double rest_x;            // where it stopped [m]
+  bool force_while_airborne;  // a ground force was reported with the ball off the ground
+};
+
+Launch launch(const std::string& backend, double v_up, double spin) {
+  auto world = backends().create(backend);
+  BallParams params;
+  BallState s0;
+  s0.p_WBl = Eigen::Vector3d(0, 0, params.radius);
+  s0.v_WBl = Eigen::Vector3d(4.5, 0, v_up);
+  s0.w_WBl = Eigen::Vector3d(0, spin, 0);
+  const BallId ball = world->add_ball(params, s0);
+  Launch out{0.0, false};
+  for (int i = 0; i < 60000; ++i) {
+    world->step(kDt);
+    const BallState s = world->ball_state(ball);
+    out.rest_x = s.p_WBl.x();
+    if (s.p_WBl.z() > params.radius + 2e-4 && s.contact.from_ground_W.norm() > 0) out.force_while_airborne = true;
+    if (i > 100 && s.v_WBl.head<2>().norm() < 1e-3) break;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a ball that hops off the kick keeps its backspin, on every engine") {
+  // Bullet once kept reporting the bounce's ground force through the hop, and
+  // the rolling resistance (ρ·N) then took the spin off a ball in the air.
+  std::map<std::string, double> hop_rest;
+  for (const std::string& backend : backend_names()) {
+    INFO("backend " << backend);
+    const Launch flat = launch(backend, 0.0, -24.0);
+    const Launch hop = launch(backend, 0.4, -24.0);
+    const Launch hop_no_spin = launch(backend, 0.4, 0.0);
+    CHECK_FALSE(hop.force_while_airborne);
+    CHECK_FALSE(hop_no_spin.force_while_airborne);
+    // A 4 cm hop barely changes the roll-out; backspin still shortens it a lot.
+    CHECK(hop.rest_x == Approx(flat.rest_x).epsilon(0.1));
+    CHECK(hop.rest_x < 0.8 * hop_no_spin.rest_x);
+    hop_rest[backend] = hop.rest_x;
+  }
+  for (const auto& [a, da] : hop_rest)
+    for (const auto& [b, db] : hop_rest) CHECK(da == Approx(db).epsilon(0.03));
+}

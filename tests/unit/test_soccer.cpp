@@ -146,10 +146,25 @@ TEST_CASE("strike the ball's right side to send it left, within the offset limit
 TEST_CASE("kick strength follows the distance table, held at its ends") {
   KickDef def;
   def.strength_by_distance = {{5.0, 0.5}, {11.0, 1.0}, {20.0, 1.2}};
-  CHECK(kick_strength_for_distance(def, 2.0) == Approx(0.5));
-  CHECK(kick_strength_for_distance(def, 8.0) == Approx(0.75));
-  CHECK(kick_strength_for_distance(def, 15.5) == Approx(1.1));
-  CHECK(kick_strength_for_distance(def, 30.0) == Approx(1.2));
+  def.reference_speed = 1.0;
+  def.distance_speed_gain = 0.0;
+  CHECK(kick_strength_for_distance(def, 2.0, 0.8) == Approx(0.5));
+  CHECK(kick_strength_for_distance(def, 8.0, 0.8) == Approx(0.75));
+  CHECK(kick_strength_for_distance(def, 15.5, 1.2) == Approx(1.1));
+  CHECK(kick_strength_for_distance(def, 30.0, 1.0) == Approx(1.2));
+}
+
+TEST_CASE("a walker coming in faster kicks with less strength for the same distance") {
+  KickDef def;
+  def.strength_by_distance = {{5.0, 0.5}, {11.0, 1.0}, {20.0, 1.2}};
+  def.reference_speed = 1.0;
+  def.distance_speed_gain = 1.5;
+  // At the reference speed the table holds as it is.
+  CHECK(kick_strength_for_distance(def, 8.0, 1.0) == Approx(0.75));
+  // 0.2 m/s faster: looked up at 8·e^(−0.3) = 5.927 m → 0.5 + 0.5·0.927/6.
+  CHECK(kick_strength_for_distance(def, 8.0, 1.2) == Approx(0.5 + 0.5 * (8.0 * std::exp(-0.3) - 5.0) / 6.0));
+  // Slower: more strength.
+  CHECK(kick_strength_for_distance(def, 8.0, 0.8) > 0.75);
 }
 
 TEST_CASE("the kick step flexes hip and knee, snaps the knee, aims, then holds the follow-through") {

@@ -54,8 +54,19 @@ class MaterialWorld final : public btMultiBodyDynamicsWorld {
     for (int i = 0; i < n; ++i) {
       btPersistentManifold* m = getDispatcher()->getManifoldByIndexInternal(i);
       const ContactMaterial& mat = material(kind_of(m->getBody0()), kind_of(m->getBody1()));
+      // A ball's contact point that the solve leaves alone (the ball just off
+      // the ground after a bounce) would keep its last impulse, and that stale
+      // force would be read back as contact: the rolling resistance then kept
+      // braking a ball in flight. Ball points start each solve from zero; the
+      // ball is light, so warm starting them buys nothing.
+      const bool ball = kind_of(m->getBody0()) == kBall || kind_of(m->getBody1()) == kBall;
       for (int k = 0; k < m->getNumContacts(); ++k) {
         btManifoldPoint& p = m->getContactPoint(k);
+        if (ball) {
+          p.m_appliedImpulse = 0;
+          p.m_appliedImpulseLateral1 = 0;
+          p.m_appliedImpulseLateral2 = 0;
+        }
         p.m_combinedFriction = mat.friction;
         p.m_combinedRestitution = mat.restitution;
         p.m_combinedRollingFriction = 0;

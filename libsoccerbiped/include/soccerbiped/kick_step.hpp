@@ -44,7 +44,8 @@ class KickStep {
 };
 
 /// Strength for a commanded distance from def.strength_by_distance (linear
-/// between points, held at the ends).
-double kick_strength_for_distance(const KickDef& def, double distance);
+/// between points, held at the ends), for a walker whose COM moves at
+/// `com_speed` [m/s] along the strike line as the kick step begins.
+double kick_strength_for_distance(const KickDef& def, double distance, double com_speed);
 
 }  // namespace soccerbiped

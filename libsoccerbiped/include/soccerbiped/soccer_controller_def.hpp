@@ -117,6 +117,12 @@ struct KickDef {
   /// Commanded distance [m] → strength in [0, 1.5] scaling the bumps; a table,
   /// linear between points (calibrated: the ball's rest distance on both engines).
   std::vector<Eigen::Vector2d> strength_by_distance{{5.0, 0.5}, {11.0, 1.0}, {20.0, 1.2}};
+  /// The same strength sends the ball farther when the walker comes in
+  /// faster (measured: about 1.6 in log distance per m/s of COM speed). The
+  /// table holds for `reference_speed` [m/s]; at COM speed v along the strike
+  /// line the commanded distance is looked up as d·exp(−gain·(v − reference_speed)).
+  double reference_speed = 1.0;
+  double distance_speed_gain = 0.0;  ///< [1/(m/s)]; 0: no compensation
   /// Toward a goal the kick is planned for this many times the distance to
   /// it, so the ball still rolls briskly at the line.
   double goal_distance_factor = 1.5;

@@ -28,6 +28,8 @@ const char* to_string(TaskPhase phase);
 /// What the kick did (filled as it happens).
 struct KickRecord {
   double start_time = 0.0;           ///< the kick step began [s]
+  double strength = 0.0;             ///< the swing's strength, in [0, 1.5]
+  double com_speed = 0.0;            ///< COM speed along the strike line as the step began [m/s]
   std::optional<double> contact_time;  ///< first foot–ball contact [s]
   double foot_speed = 0.0;           ///< kicking toe speed at contact [m/s]
   StrikePoint strike;                ///< the planned strike point

@@ -129,6 +129,8 @@ struct KickReport {
   double time = 0.0;          ///< first foot–ball contact [s]
   double ball_speed = 0.0;    ///< largest ball speed within 0.1 s after contact [m/s]
   double foot_speed = 0.0;    ///< kicking toe speed at contact [m/s]
+  double strength = 0.0;      ///< swing strength chosen for the commanded distance
+  double com_speed = 0.0;     ///< walker's COM speed along the strike line as the kick step began [m/s]
   std::string leg;            ///< "left" or "right"
   StrikePoint strike_point;   ///< planned
   double contact_offset = 0.0;  ///< measured toe offset from the ball centre, + left [m]

@@ -27,7 +27,12 @@ struct WorldConfig {
   /// Ball contacts are stiff: a soft contact would eat the bounce of a 0.4 kg
   /// ball (ODE at CFM 2e-4 turns a bounce of 0.65 into a measured 0.41).
   ContactMaterial ball_ground{0.4, 0.65, 0.1, 0.2, 1e-6};
-  ContactMaterial ball_character{0.5, 0.65, 0.1, 0.2, 1e-6};
+  /// Ball–character contacts recover penetration gently (ERP 0.02): a kicking
+  /// toe sinks millimetres into the ball per step, and the bounce, not the
+  /// recovery, should set the launch. ODE takes the larger of the two targets,
+  /// Bullet adds them for a multibody contact; at ERP 0.2 Bullet launched the
+  /// ball up to 20% faster than ODE from the same approach, at 0.02 within 2%.
+  ContactMaterial ball_character{0.5, 0.65, 0.1, 0.02, 1e-6};
   ContactMaterial ball_other{0.4, 0.65, 0.1, 0.2, 1e-6};       ///< ball vs static box (posts, bar)
   /// Iterations of an iterative contact solver (Bullet). ODE uses its direct solver.
   int solver_iterations = 50;
