@@ -116,6 +116,25 @@ TEST_CASE("aimed kicks into a 2 m wide goal at 11 m", "[scenario][soccer]") {
   CHECK(hits >= 4);
 }
 
+TEST_CASE("open-field kicks of 5, 10 and 15 m stop within 20% of the commanded distance", "[scenario][soccer]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  for (const double distance : {5.0, 10.0, 15.0}) {
+    INFO("distance " << distance);
+    WalkScenario s = kick(backend, {3.0, 0.0}, {30.0, 0.0});
+    s.goal.reset();
+    s.kick_target_W = Eigen::Vector2d(30.0, 0.0);
+    s.kick_distance = distance;
+    s.duration = 40.0;
+    const ScenarioReport r = run_walk_scenario(s, backends());
+    CHECK_FALSE(r.fell);
+    REQUIRE(r.kick);
+    REQUIRE(r.kick->rest_distance);
+    CHECK(*r.kick->rest_distance == Approx(distance).epsilon(0.2));
+    CHECK(r.kick->walking_after);
+  }
+}
+
 TEST_CASE("dribbles from varied starts score without a fall", "[scenario][soccer]") {
   // Trials 0–5 of the eval family dribble (--seed 1), with their run seeds:
   // ball 1–3 m away within ±90°, goal 15–25 m beyond it within ±30° of the biped's facing.
