@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <map>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -179,4 +180,44 @@ TEST_CASE("a ball that hops off the kick keeps its backspin, on every engine") {
   }
   for (const auto& [a, da] : hop_rest)
     for (const auto& [b, db] : hop_rest) CHECK(da == Approx(db).epsilon(0.03));
+}
+
+TEST_CASE("a ball sliding with sidespin curves the same whatever its heading in the world") {
+  // Friction is laid along the slip on every engine. ODE's default friction box
+  // sits on the world axes, and this ball's sideways drift was 0.37 m heading
+  // along x, 0.64 m at 0.5 rad and 0.20 m at 45°.
+  std::map<std::string, Eigen::Vector2d> along_x;
+  for (const std::string& backend : backend_names()) {
+    INFO("backend " << backend);
+    std::vector<Eigen::Vector2d> rests;  // (along, lateral) in the launch frame [m]
+    for (const double heading : {0.0, 0.5, 0.785}) {
+      auto world = backends().create(backend);
+      const BallParams params;
+      const Eigen::Vector3d forward(std::cos(heading), std::sin(heading), 0), left(-std::sin(heading), std::cos(heading), 0);
+      BallState s0;
+      s0.p_WBl = Eigen::Vector3d(0, 0, params.radius);
+      s0.v_WBl = 4.5 * forward;
+      s0.w_WBl = -24.0 * left + 6.0 * forward;  // backspin and sidespin, as a kick leaves it
+      const BallId ball = world->add_ball(params, s0);
+      Eigen::Vector3d p_W = s0.p_WBl;
+      for (int i = 0; i < 60000; ++i) {
+        world->step(kDt);
+        const BallState s = world->ball_state(ball);
+        p_W = s.p_WBl;
+        if (i > 100 && s.v_WBl.head<2>().norm() < 1e-3) break;
+      }
+      rests.emplace_back(p_W.dot(forward), p_W.dot(left));
+    }
+    for (const Eigen::Vector2d& r : rests) {
+      CHECK(r.x() == Approx(rests[0].x()).margin(0.01));
+      CHECK(r.y() == Approx(rests[0].y()).margin(0.01));
+    }
+    CHECK(rests[0].y() < -0.1);  // the sidespin does curve it
+    along_x[backend] = rests[0];
+  }
+  for (const auto& [a, ra] : along_x)
+    for (const auto& [b, rb] : along_x) {
+      CHECK(ra.x() == Approx(rb.x()).epsilon(0.02));
+      CHECK(ra.y() == Approx(rb.y()).margin(0.06));
+    }
 }

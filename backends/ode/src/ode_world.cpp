@@ -418,6 +418,7 @@ class OdeWorld final : public World {
       c.surface.bounce_vel = mat->bounce_velocity;
       c.surface.soft_erp = mat->erp;
       c.surface.soft_cfm = mat->cfm;
+      if (a->kind == Kind::kBall || b->kind == Kind::kBall) align_friction_with_slip(b1, b2, &c);
       dJointID joint = dJointCreateContact(world_, contact_group_, &c);
       dJointAttach(joint, b1, b2);
       if (used_contacts_ < contacts_.size()) {
@@ -427,6 +428,27 @@ class OdeWorld final : public World {
         dJointSetFeedback(joint, &rec.feedback);
       }
     }
+  }
+
+  // The friction box (each tangent direction limited to μN) is laid along the
+  // contact's slip, as Bullet lays it. ODE's default box is fixed to the plane's
+  // axes, and a ball sliding with sidespin then curved by an amount that
+  // depended on its heading in the world (up to twice as much at 0.5 rad).
+  static void align_friction_with_slip(dBodyID b1, dBodyID b2, dContact* c) {
+    const dReal* p = c->geom.pos;
+    dVector3 v1{0, 0, 0, 0}, v2{0, 0, 0, 0};
+    if (b1) dBodyGetPointVel(b1, p[0], p[1], p[2], v1);
+    if (b2) dBodyGetPointVel(b2, p[0], p[1], p[2], v2);
+    const Eigen::Vector3d n(c->geom.normal[0], c->geom.normal[1], c->geom.normal[2]);
+    const Eigen::Vector3d rel(v1[0] - v2[0], v1[1] - v2[1], v1[2] - v2[2]);
+    const Eigen::Vector3d slip = rel - rel.dot(n) * n;
+    if (slip.norm() < 1e-9) return;  // no slip: any box will do
+    const Eigen::Vector3d dir = slip.normalized();
+    c->fdir1[0] = dir.x();
+    c->fdir1[1] = dir.y();
+    c->fdir1[2] = dir.z();
+    c->surface.mu2 = 0;
+    c->surface.mode |= dContactFDir1 | dContactMu2;
   }
 
   const ContactMaterial* material(Kind a, Kind b) const {
