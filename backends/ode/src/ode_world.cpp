@@ -418,7 +418,7 @@ class OdeWorld final : public World {
       c.surface.bounce_vel = mat->bounce_velocity;
       c.surface.soft_erp = mat->erp;
       c.surface.soft_cfm = mat->cfm;
-      if (a->kind == Kind::kBall || b->kind == Kind::kBall) align_friction_with_slip(b1, b2, &c);
+      if (mat == &config_.ball_ground) align_friction_with_slip(b1, b2, &c);
       dJointID joint = dJointCreateContact(world_, contact_group_, &c);
       dJointAttach(joint, b1, b2);
       if (used_contacts_ < contacts_.size()) {
@@ -430,10 +430,12 @@ class OdeWorld final : public World {
     }
   }
 
-  // The friction box (each tangent direction limited to μN) is laid along the
-  // contact's slip, as Bullet lays it. ODE's default box is fixed to the plane's
-  // axes, and a ball sliding with sidespin then curved by an amount that
-  // depended on its heading in the world (up to twice as much at 0.5 rad).
+  // A sliding ball feels friction along its slip only (isotropic Coulomb, as
+  // Bullet's velocity-dependent friction direction gives). ODE's default box is
+  // fixed to the plane's axes, and a ball sliding with sidespin then curved by
+  // an amount that depended on its heading in the world (up to twice as much at
+  // 0.5 rad). Only ball–ground: with the toe on the ball the default box aimed
+  // better (the same change there scattered long kicks' launch by ±0.3 rad).
   static void align_friction_with_slip(dBodyID b1, dBodyID b2, dContact* c) {
     const dReal* p = c->geom.pos;
     dVector3 v1{0, 0, 0, 0}, v2{0, 0, 0, 0};
