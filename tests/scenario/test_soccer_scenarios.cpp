@@ -97,13 +97,16 @@ TEST_CASE("long kicks: the goal 20 m beyond the ball, ball faster than 8 m/s", "
 }
 
 TEST_CASE("aimed kicks into a 2 m wide goal at 11 m", "[scenario][soccer]") {
-  // Trials 0–5 of the eval family kick-aim (seed 1).
+  // Trials 0–9 of the eval family kick-aim (seed 1).
   const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> starts = {
       {{2.353, -1.590}, {10.197, -9.302}}, {{2.017, -2.067}, {10.329, -9.272}}, {{3.092, 0.788}, {13.960, 2.484}},
-      {{3.082, -3.046}, {9.680, -11.847}}, {{3.056, 2.387}, {13.296, 6.404}},   {{3.048, -2.044}, {12.412, -7.816}}};
+      {{3.082, -3.046}, {9.680, -11.847}}, {{3.056, 2.387}, {13.296, 6.404}},   {{3.048, -2.044}, {12.412, -7.816}},
+      {{3.052, -1.390}, {13.205, -5.621}}, {{2.185, -1.205}, {12.786, -4.140}}, {{3.723, 1.038}, {14.723, 0.988}},
+      {{3.355, 0.302}, {14.316, 1.223}}};
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);
   int hits = 0;
+  std::vector<double> misses;  // |lateral miss| at the goal line; a ball that never gets there counts as far off
   for (const auto& [ball, goal] : starts) {
     WalkScenario s = kick(backend, ball, goal);
     s.goal->width = 2.0;
@@ -111,9 +114,12 @@ TEST_CASE("aimed kicks into a 2 m wide goal at 11 m", "[scenario][soccer]") {
     INFO("ball " << ball.transpose() << " goal " << goal.transpose());
     CHECK_FALSE(r.fell);
     hits += r.success ? 1 : 0;
+    misses.push_back(r.goal && r.goal->lateral_miss ? std::abs(*r.goal->lateral_miss) : 1e9);
   }
-  // What the aim achieves (median miss about 0.5 m over 20 trials): not yet the issue's target.
-  CHECK(hits >= 4);
+  std::sort(misses.begin(), misses.end());
+  for (const double m : misses) UNSCOPED_INFO("miss " << m);
+  CHECK(hits >= 7);
+  CHECK(0.5 * (misses[4] + misses[5]) <= 0.5);  // the issue's target for the median miss
 }
 
 TEST_CASE("open-field kicks of 5, 10 and 15 m stop within 20% of the commanded distance", "[scenario][soccer]") {
