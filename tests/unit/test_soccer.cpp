@@ -274,4 +274,9 @@ TEST_CASE("skill files: the built-in ones load; bad values name file, path and r
              Contains("kick.json: /kick/aim_lead: "));
   CHECK(kick.kick.aim_lead > 0.0);
   CHECK(kick.kick.inward_launch_bias > 0.0);
+  CHECK_THAT(error_of(R"({"schema": "soccerbiped.soccer/1", "kick": {"distance_speed_gain": -1.5}})"),
+             Contains("kick.json: /kick/distance_speed_gain: "));
+  CHECK_THAT(error_of(R"({"schema": "soccerbiped.soccer/1", "kick": {"reference_speed": 0}})"),
+             Contains("kick.json: /kick/reference_speed: "));
+  CHECK(kick.kick.distance_speed_gain > 0.0);
 }
