@@ -129,6 +129,12 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/eval/eval_${_check}.cmake)
     set_tests_properties("eval: ${_check} of walk-push runs" PROPERTIES LABELS eval)
   endforeach()
+  if(TARGET soccerbiped-kick)
+    add_test(NAME "eval: a kick trial's replay command repeats it" COMMAND ${CMAKE_COMMAND}
+      -DPROGRAM=$<TARGET_FILE:soccerbiped-eval> -DKICK=$<TARGET_FILE:soccerbiped-kick>
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/eval/replay -P ${CMAKE_CURRENT_SOURCE_DIR}/eval/eval_replay.cmake)
+    set_tests_properties("eval: a kick trial's replay command repeats it" PROPERTIES LABELS eval)
+  endif()
 endif()
 
 # ---- the viewer: bad input (no display needed), then screenshots under Xvfb --

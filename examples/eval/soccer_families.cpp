@@ -46,13 +46,13 @@ TrialResult run_soccer(const std::string& family, ScenarioSkill skill, const Soc
   if (set.distance) {
     s.kick_target_W = set.goal_W;
     s.kick_distance = set.distance;
-    where = fmt::format("--target {:.3f},{:.3f} --distance {:.3f}", set.goal_W.x(), set.goal_W.y(), *set.distance);
+    where = fmt::format("--target {},{} --distance {}", set.goal_W.x(), set.goal_W.y(), *set.distance);
   } else {
     GoalDef g;
     g.center_W = set.goal_W;
     g.width = set.goal_width;
     s.goal = g;
-    where = fmt::format("--goal {:.3f},{:.3f} --goal-width {:.3f}", set.goal_W.x(), set.goal_W.y(), set.goal_width);
+    where = fmt::format("--goal {},{} --goal-width {}", set.goal_W.x(), set.goal_W.y(), set.goal_width);
   }
   const ScenarioReport r = run_walk_scenario(s, *in.backends);
   TrialResult out;
@@ -84,11 +84,11 @@ TrialResult run_soccer(const std::string& family, ScenarioSkill skill, const Soc
   out.sim_time = r.sim_time;
   out.wall_time = r.wall_time;
   out.report_json = report_to_json(r);
-  out.replay = fmt::format("soccerbiped-{} --backend {} --duration {} --seed {} --ball {:.3f},{:.3f}{} {}",
+  out.replay = fmt::format("soccerbiped-{} --backend {} --duration {} --seed {} --ball {},{}{} {}",
                            skill == ScenarioSkill::kKick ? "kick" : "dribble", in.backend, duration, in.seed,
                            set.ball_W.x(), set.ball_W.y(),
                            set.ball_v_W.isZero() ? std::string()
-                                                 : fmt::format(",{:.3f},{:.3f}", set.ball_v_W.x(), set.ball_v_W.y()),
+                                                 : fmt::format(",{},{}", set.ball_v_W.x(), set.ball_v_W.y()),
                            where);
   return out;
 }
