@@ -135,29 +135,34 @@ TEST_CASE("a ball rolled into a static box bounces back, and the contact is repo
 
 namespace {
 
-// A kicked ball: it leaves the foot with backspin and a small hop.
+// A kicked ball: it leaves the foot with some velocity and spin, rolls out.
 struct Launch {
-  double rest_x;            // where it stopped [m]
+  Eigen::Vector3d rest_W;     // where it stopped [m]
   bool force_while_airborne;  // a ground force was reported with the ball off the ground
 };
 
-Launch launch(const std::string& backend, double v_up, double spin) {
+Launch launch(const std::string& backend, const Eigen::Vector3d& v0_W, const Eigen::Vector3d& w0_W) {
   auto world = backends().create(backend);
-  BallParams params;
+  const BallParams params;
   BallState s0;
   s0.p_WBl = Eigen::Vector3d(0, 0, params.radius);
-  s0.v_WBl = Eigen::Vector3d(4.5, 0, v_up);
-  s0.w_WBl = Eigen::Vector3d(0, spin, 0);
+  s0.v_WBl = v0_W;
+  s0.w_WBl = w0_W;
   const BallId ball = world->add_ball(params, s0);
-  Launch out{0.0, false};
+  Launch out{s0.p_WBl, false};
   for (int i = 0; i < 60000; ++i) {
     world->step(kDt);
     const BallState s = world->ball_state(ball);
-    out.rest_x = s.p_WBl.x();
+    out.rest_W = s.p_WBl;
     if (s.p_WBl.z() > params.radius + 2e-4 && s.contact.from_ground_W.norm() > 0) out.force_while_airborne = true;
     if (i > 100 && s.v_WBl.head<2>().norm() < 1e-3) break;
   }
   return out;
+}
+
+// Straight ahead (+x) at 4.5 m/s, rising at `v_up`, spinning about y.
+Launch launch_ahead(const std::string& backend, double v_up, double spin) {
+  return launch(backend, Eigen::Vector3d(4.5, 0, v_up), Eigen::Vector3d(0, spin, 0));
 }
 
 }  // namespace
@@ -168,15 +173,15 @@ TEST_CASE("a ball that hops off the kick keeps its backspin, on every engine") {
   std::map<std::string, double> hop_rest;
   for (const std::string& backend : backend_names()) {
     INFO("backend " << backend);
-    const Launch flat = launch(backend, 0.0, -24.0);
-    const Launch hop = launch(backend, 0.4, -24.0);
-    const Launch hop_no_spin = launch(backend, 0.4, 0.0);
+    const Launch flat = launch_ahead(backend, 0.0, -24.0);
+    const Launch hop = launch_ahead(backend, 0.4, -24.0);
+    const Launch hop_no_spin = launch_ahead(backend, 0.4, 0.0);
     CHECK_FALSE(hop.force_while_airborne);
     CHECK_FALSE(hop_no_spin.force_while_airborne);
     // A 4 cm hop barely changes the roll-out; backspin still shortens it a lot.
-    CHECK(hop.rest_x == Approx(flat.rest_x).epsilon(0.1));
-    CHECK(hop.rest_x < 0.8 * hop_no_spin.rest_x);
-    hop_rest[backend] = hop.rest_x;
+    CHECK(hop.rest_W.x() == Approx(flat.rest_W.x()).epsilon(0.1));
+    CHECK(hop.rest_W.x() < 0.8 * hop_no_spin.rest_W.x());
+    hop_rest[backend] = hop.rest_W.x();
   }
   for (const auto& [a, da] : hop_rest)
     for (const auto& [b, db] : hop_rest) CHECK(da == Approx(db).epsilon(0.03));
@@ -191,21 +196,9 @@ TEST_CASE("a ball sliding with sidespin curves the same whatever its heading in 
     INFO("backend " << backend);
     std::vector<Eigen::Vector2d> rests;  // (along, lateral) in the launch frame [m]
     for (const double heading : {0.0, 0.5, 0.785}) {
-      auto world = backends().create(backend);
-      const BallParams params;
       const Eigen::Vector3d forward(std::cos(heading), std::sin(heading), 0), left(-std::sin(heading), std::cos(heading), 0);
-      BallState s0;
-      s0.p_WBl = Eigen::Vector3d(0, 0, params.radius);
-      s0.v_WBl = 4.5 * forward;
-      s0.w_WBl = -24.0 * left + 6.0 * forward;  // backspin and sidespin, as a kick leaves it
-      const BallId ball = world->add_ball(params, s0);
-      Eigen::Vector3d p_W = s0.p_WBl;
-      for (int i = 0; i < 60000; ++i) {
-        world->step(kDt);
-        const BallState s = world->ball_state(ball);
-        p_W = s.p_WBl;
-        if (i > 100 && s.v_WBl.head<2>().norm() < 1e-3) break;
-      }
+      // Backspin and sidespin, as a kick leaves it.
+      const Eigen::Vector3d p_W = launch(backend, 4.5 * forward, -24.0 * left + 6.0 * forward).rest_W;
       rests.emplace_back(p_W.dot(forward), p_W.dot(left));
     }
     for (const Eigen::Vector2d& r : rests) {

@@ -118,7 +118,7 @@ struct KickDef {
   /// linear between points (calibrated: the ball's rest distance on both engines).
   std::vector<Eigen::Vector2d> strength_by_distance{{5.0, 0.5}, {11.0, 1.0}, {20.0, 1.2}};
   /// The same strength sends the ball farther when the walker comes in
-  /// faster (measured: about 1.6 in log distance per m/s of COM speed). The
+  /// faster (measured on both engines: about 1.45 in log distance per m/s of COM speed). The
   /// table holds for `reference_speed` [m/s]; at COM speed v along the strike
   /// line the commanded distance is looked up as d·exp(−gain·(v − reference_speed)).
   double reference_speed = 1.0;
