@@ -54,4 +54,25 @@ Eigen::Vector3d center_of_mass(const CharacterModel& model, const std::vector<Bo
   return sum / model.total_mass();
 }
 
+double gravity_stiffness(const CharacterModel& model, int joint, double g) {
+  const std::vector<BodyPose> poses = forward_kinematics(model, model.zero_pose());
+  const JointDef& jd = model.joints.at(static_cast<std::size_t>(joint));
+  // Joints are ordered parents first, so one pass collects the subtree.
+  std::vector<bool> carried(model.bodies.size(), false);
+  carried[jd.child] = true;
+  for (const JointDef& other : model.joints)
+    if (carried[other.parent]) carried[other.child] = true;
+  double mass = 0.0;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < model.bodies.size(); ++i) {
+    if (!carried[i]) continue;
+    mass += model.bodies[i].mass;
+    moment += model.bodies[i].mass * poses[i].p_WB;
+  }
+  const BodyPose& parent = poses[jd.parent];
+  const Eigen::Vector3d anchor_W = parent.p_WB + parent.q_WB * jd.anchor_P;
+  const double height = moment.z() / mass - anchor_W.z();
+  return height > 0.0 ? mass * g * height : 0.0;
+}
+
 }  // namespace soccerbiped

@@ -8,9 +8,13 @@
 
 #include "soccerbiped/data_error.hpp"
 #include "soccerbiped/heading.hpp"
+#include "soccerbiped/kinematics.hpp"
 
 namespace soccerbiped {
 namespace {
+
+// WorldConfig's default gravity [m/s²]: the FEL stiffness margin needs no more.
+constexpr double kGravity = 9.8;
 
 // The joint a SWING_/STANCE_ name means in a stance, or the name itself.
 std::string resolve_joint_name(const std::string& name, Side stance) {
@@ -140,6 +144,22 @@ void WalkController::bind(const CharacterModel& model) {
   }
   if (def_.fel.enabled)
     fel_ = FeedbackErrorLearner(static_cast<int>(def_.states.size() * (nj + 1)), def_.fel.bins, def_.fel.rate);
+  fel_may_learn_.assign(nj, true);
+  for (std::size_t j = 0; j < nj; ++j) {
+    const bool leg = stance_leg_[0][j] || stance_leg_[1][j];
+    if (!def_.fel.enabled || def_.fel.min_gravity_ratio <= 0.0 || (leg && !def_.fel.learn_swing_leg)) continue;
+    // In the zero pose child axes are world axes: x and y tip the load over.
+    const JointGainsDef& g = def_.joint_gains[j];
+    const double kp_tip = g.gains.kp * std::min(g.scale.x(), g.scale.y());
+    const double k_gravity = gravity_stiffness(model, static_cast<int>(j), kGravity);
+    if (kp_tip < def_.fel.min_gravity_ratio * k_gravity) {
+      fel_may_learn_[j] = false;
+      warnings_.push_back(fmt::format(
+          "{}: FEL off on joint {}: its kp {:.0f} N·m/rad is below {} × the {:.0f} N·m/rad gravity stiffness "
+          "of the load it holds up (\"fel\": \"min_gravity_ratio\"); phase-indexed learning does not settle there",
+          def_.source, model.joints[j].name, kp_tip, def_.fel.min_gravity_ratio, k_gravity));
+    }
+  }
   character_frame_.assign(nj, false);
   target_.assign(nj, Eigen::Quaterniond::Identity());
   strength_.assign(nj, 1.0);
@@ -326,7 +346,7 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
       // The stance leg pushes against the ground and its stops: its errors need
       // not vanish (a flat foot cannot reach a toe-down target, the straight
       // knee rests on its stop), so learning there would only wind up.
-      if (fel_on && !stance_leg_[st][j] && (def_.fel.learn_swing_leg || !stance_leg_[sw][j]))
+      if (fel_on && fel_may_learn_[j] && !stance_leg_[st][j] && (def_.fel.learn_swing_leg || !stance_leg_[sw][j]))
         apply_fel(static_cast<int>(j), &tau_W[j]);
     }
   }

@@ -171,6 +171,11 @@ WalkControllerDef parse_document(const nlohmann::json& doc, const std::string& s
         f.at("bins").fail(fmt::format("must be in [20, 1000], got {}", def.fel.bins));
     }
     if (f.has("learn_swing_leg")) def.fel.learn_swing_leg = f.at("learn_swing_leg").boolean();
+    if (f.has("min_gravity_ratio")) {
+      def.fel.min_gravity_ratio = f.at("min_gravity_ratio").number();
+      if (!(def.fel.min_gravity_ratio >= 0 && std::isfinite(def.fel.min_gravity_ratio)))
+        f.at("min_gravity_ratio").fail("must be a finite number >= 0");
+    }
     if (f.has("rate")) {
       def.fel.rate = f.at("rate").number();
       if (!(def.fel.rate > 0 && def.fel.rate <= 1)) f.at("rate").fail("must be in (0, 1]");

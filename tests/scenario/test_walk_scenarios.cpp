@@ -194,3 +194,51 @@ TEST_CASE("a walk run is deterministic", "[scenario]") {
   for (std::size_t i = 0; i < a.samples.size(); ++i) CHECK(a.samples[i].p_WCom == b.samples[i].p_WCom);
   CHECK(a.footsteps.size() == b.footsteps.size());
 }
+
+TEST_CASE("FEL with every PD gain halved walks 120 s and tracks within 10 percent of full gains", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  // 120 s of learning, then the error over the next 60 s against the
+  // full-gain walk without FEL over the same window.
+  WalkScenario full = walk(backend, 180.0);
+  full.tracking_window_start = 120.0;
+  WalkScenario half = full;
+  half.gain_scale = 0.5;
+  half.fel = true;
+  WalkScenario half_plain = half;
+  half_plain.fel = false;
+  const ScenarioReport r_full = run_walk_scenario(full, backends());
+  const ScenarioReport r_half = run_walk_scenario(half, backends());
+  const ScenarioReport r_plain = run_walk_scenario(half_plain, backends());
+  INFO("RMS full " << r_full.tracking_error_rms << ", half+FEL " << r_half.tracking_error_rms << ", half "
+                   << r_plain.tracking_error_rms);
+  REQUIRE_FALSE(r_full.fell);
+  REQUIRE_FALSE(r_half.fell);
+  CHECK(r_half.tracking_error_rms <= 1.10 * r_full.tracking_error_rms);
+  // The learning is what closes the gap: halved gains alone track worse.
+  CHECK(r_half.tracking_error_rms < r_plain.tracking_error_rms);
+  // The spine is the one joint too soft for its load at half gains.
+  REQUIRE(r_half.warnings.size() == 1);
+  CHECK(r_half.warnings[0].find("FEL off on joint pelvis_torso") != std::string::npos);
+}
+
+TEST_CASE("FEL skips a joint whose servo barely holds its load up", "[scenario]") {
+  WalkControllerDef def = default_walk_controller(default_character());
+  def.fel.enabled = true;
+  const WalkController stiff(default_character(), def, 1.0 / 2000.0);
+  for (JointGainsDef& g : def.joint_gains) g.gains.kp *= 0.5;
+  const WalkController soft(default_character(), def, 1.0 / 2000.0);
+  def.fel.min_gravity_ratio = 0.0;
+  const WalkController unchecked(default_character(), def, 1.0 / 2000.0);
+  // Spine: 300 N·m/rad (default) and 150 against the 51 kg upper body's ~143 N·m/rad.
+  auto warns_spine = [](const WalkController& c) {
+    return std::any_of(c.warnings().begin(), c.warnings().end(),
+                       [](const std::string& w) { return w.find("pelvis_torso") != std::string::npos; });
+  };
+  CHECK(warns_spine(soft));
+  CHECK(warns_spine(stiff));  // 300 < 2.5 × 143 as well
+  CHECK_FALSE(warns_spine(unchecked));
+  def.fel.min_gravity_ratio = 2.0;
+  for (JointGainsDef& g : def.joint_gains) g.gains.kp *= 2.0;
+  CHECK_FALSE(warns_spine(WalkController(default_character(), def, 1.0 / 2000.0)));  // 300 ≥ 2 × 143
+}

@@ -7,7 +7,9 @@
 #include <catch2/catch.hpp>
 
 #include "soccerbiped/data_error.hpp"
+#include "soccerbiped/character_loader.hpp"
 #include "soccerbiped/feedback_error_learning.hpp"
+#include "soccerbiped/walk_controller_loader.hpp"
 
 using namespace soccerbiped;
 
@@ -98,4 +100,21 @@ TEST_CASE("FEL tables save and load, and shapes are checked") {
   CHECK_THROWS_WITH(c.load_json(a.to_json(), "fel.json"), Catch::Matchers::Contains("3 channels × 50 bins"));
   CHECK_THROWS_AS(FeedbackErrorLearner(1, 10, 0.1), DataError);
   CHECK_THROWS_AS(FeedbackErrorLearner(1, 2000, 0.1), DataError);
+}
+
+TEST_CASE("the controller file's FEL stiffness margin is read and checked") {
+  std::string text = default_walk_controller_json();
+  const std::string key = "\"min_gravity_ratio\": 2.5";
+  const std::size_t at = text.find(key);
+  REQUIRE(at != std::string::npos);
+  CHECK(parse_walk_controller(text, "walk.json", default_character()).fel.min_gravity_ratio == 2.5);
+  text.replace(at, key.size(), "\"min_gravity_ratio\": 1.5");
+  CHECK(parse_walk_controller(text, "walk.json", default_character()).fel.min_gravity_ratio == 1.5);
+  text.replace(at, key.size(), "\"min_gravity_ratio\": -1.0");
+  try {
+    parse_walk_controller(text, "walk.json", default_character());
+    FAIL("a negative margin was accepted");
+  } catch (const DataError& e) {
+    CHECK(std::string(e.what()).find("/fel/min_gravity_ratio") != std::string::npos);
+  }
 }

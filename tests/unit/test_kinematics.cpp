@@ -78,3 +78,24 @@ TEST_CASE("the snapshot derives joint states and COM from body states") {
   CHECK(s.foot_grf_W[0].isApprox(Eigen::Vector3d(1, 2, 350)));
   CHECK(s.foot_grf_W[1].isZero());
 }
+
+TEST_CASE("gravity stiffness is m·g·h of the load a joint holds up, zero for a hanging one") {
+  const CharacterModel& m = default_character();
+  const auto poses = forward_kinematics(m, m.zero_pose());
+  // Worked out by hand from the model: torso, head and both arms over the spine.
+  const JointDef& spine = m.joints[m.joint_index("pelvis_torso")];
+  double mass = 0.0, moment_z = 0.0;
+  for (const char* b : {"torso", "head", "lUpperArm", "lLowerArm", "rUpperArm", "rLowerArm"}) {
+    mass += m.bodies[m.body_index(b)].mass;
+    moment_z += m.bodies[m.body_index(b)].mass * poses[m.body_index(b)].p_WB.z();
+  }
+  const double anchor_z = (poses[spine.parent].p_WB + spine.anchor_P).z();
+  const double expected = mass * 9.8 * (moment_z / mass - anchor_z);
+  CHECK(mass == Approx(51.343).margin(1e-3));
+  CHECK(expected == Approx(142.4).margin(1.0));
+  CHECK(gravity_stiffness(m, m.joint_index("pelvis_torso"), 9.8) == Approx(expected).epsilon(1e-12));
+  // The head alone: 7.521 kg, 0.16 m above its joint.
+  CHECK(gravity_stiffness(m, m.joint_index("torso_head"), 9.8) == Approx(7.521 * 9.8 * 0.16).epsilon(1e-9));
+  // A leg hangs below its hip.
+  CHECK(gravity_stiffness(m, m.joint_index("lHip"), 9.8) == 0.0);
+}

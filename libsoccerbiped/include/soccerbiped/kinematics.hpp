@@ -30,4 +30,11 @@ std::vector<BodyPose> forward_kinematics(const CharacterModel& model, const Char
 /// Centre of mass of `model` in `pose` [m], W.
 Eigen::Vector3d center_of_mass(const CharacterModel& model, const std::vector<BodyPose>& poses);
 
+/// Gravity stiffness m·g·h of what joint `joint` holds up, in the zero pose
+/// [N·m/rad]: m is the mass of the child and everything below it in the tree,
+/// h the height of their centre of mass above the joint, `g` the gravity
+/// [m/s²]. Zero when they hang (h ≤ 0). A servo keeping that load upright
+/// needs a stiffness above it; the margin decides how soft it may be.
+double gravity_stiffness(const CharacterModel& model, int joint, double g);
+
 }  // namespace soccerbiped

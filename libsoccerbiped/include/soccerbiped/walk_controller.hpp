@@ -131,6 +131,7 @@ class WalkController {
   std::vector<int> mirror_joint_;       // per joint: the same joint on the other side
   std::array<std::vector<bool>, 2> stance_leg_;  // by side: joints of that leg
   FeedbackErrorLearner fel_;
+  std::vector<bool> fel_may_learn_;     // per joint: stiff enough for its load (FelDef::min_gravity_ratio)
   double tracking_error_sq_ = 0.0;
 
   Side stance_ = Side::kLeft;

@@ -100,6 +100,13 @@ struct FelDef {
   /// Also learn on the swing leg (while its foot is in the air). Off by
   /// default: measured on both engines it destabilises the walk within 6–35 s.
   bool learn_swing_leg = false;
+  /// A joint learns only if its horizontal kp is at least this multiple of the
+  /// gravity stiffness m·g·h of the bodies it holds up (h: their COM height
+  /// above the joint in the zero pose). Phase-indexed learning cannot steady
+  /// an inverted load that the servo barely holds: on this character the
+  /// spine diverged at ratios 1.05–1.47, held at 1.68, and at 2.1 held on both
+  /// engines but tracked worse on Bullet (0.31 rad against 0.26). 0 disables.
+  double min_gravity_ratio = 2.5;
 };
 
 struct WalkControllerDef {
