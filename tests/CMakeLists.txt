@@ -77,6 +77,7 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
   sb_cli_test("walk: unwritable report" ${_w} 2 "--report: /no/such/dir/r.json: cannot open file for writing"
     --report /no/such/dir/r.json --duration 0.1)
   sb_cli_test("walk: malformed sideways command" ${_w} 2 "--sideways-at: 3: expected 2 comma-separated numbers" --sideways-at 3)
+  sb_cli_test("walk: a footstep no leg can take" ${_w} 2 "--footstep: 2,0.2: X must be in \\[-0.3, 0.8\\]" --footstep 2,0.2)
   sb_cli_test("walk: unwritable svg" ${_w} 2 "--svg: /no/such/dir/p.svg: cannot open file for writing"
     --svg /no/such/dir/p.svg --duration 0.1)
   sb_cli_test("walk: a short walk succeeds" ${_w} 0 "success" --duration 1)

@@ -78,6 +78,12 @@ void add_walk_options(CLI::App& app, WalkOptions& o) {
       ->capture_default_str();
   app.add_option("--fel-load", o.fel_load, "start from learned feed-forward tables (JSON)");
   app.add_option("--fel-save", o.fel_save, "write the learned tables at the end (JSON)");
+  app.add_option("--footstep", o.footsteps,
+                 "X,Y: request the next step's ankle X forward of the stance ankle and Y toward the swing side [m]; "
+                 "repeatable, taken in order. Experimental: the swing then follows the request by leg IK without "
+                 "balance feedback, and the walk falls within a few steps");
+  app.add_option("--footsteps-from", o.footsteps_from, "time the first requested step may start [s]")
+      ->capture_default_str();
 }
 
 void apply_walk_options(const CLI::App& app, const WalkOptions& o, WalkScenario* s) {
@@ -93,6 +99,13 @@ void apply_walk_options(const CLI::App& app, const WalkOptions& o, WalkScenario*
     const auto v = parse_number_list(t, 2, "--turn");
     s->headings.push_back({v[0], v[1]});
   }
+  for (const std::string& t : o.footsteps) {
+    const auto v = parse_number_list(t, 2, "--footstep");
+    if (!(v[0] >= -0.3 && v[0] <= 0.8 && v[1] >= 0.05 && v[1] <= 0.5))
+      throw DataError("--footstep", t, "X must be in [-0.3, 0.8] and Y in [0.05, 0.5] m (a step a leg can take)");
+    s->footstep_plan.emplace_back(v[0], v[1]);
+  }
+  s->footstep_plan_start = require_finite(o.footsteps_from, "--footsteps-from");
   for (const std::string& t : o.laterals) {
     const auto v = parse_number_list(t, 2, "--sideways-at");
     s->lateral_speeds.push_back({v[0], v[1]});

@@ -42,6 +42,8 @@ struct WalkOptions {
   std::string fel;         // "on", "off" or "" (the controller's)
   double gain_scale = 1.0;
   std::string fel_load, fel_save;
+  std::vector<std::string> footsteps;  // "X,Y", in order
+  double footsteps_from = 5.0;
 };
 
 /// Adds the shared options to `app`.
@@ -54,7 +56,8 @@ void apply_common_options(const CommonOptions& o, WalkScenario* scenario);
 void add_soccer_options(CLI::App& app, SoccerOptions& o, bool kick);
 
 /// Adds the walk options (--speed, --heading, --turn, --speed-at,
-/// --sideways-at, --fel, --gain-scale, --fel-load, --fel-save).
+/// --sideways-at, --fel, --gain-scale, --fel-load, --fel-save, --footstep,
+/// --footsteps-from).
 void add_walk_options(CLI::App& app, WalkOptions& o);
 
 /// Fills the walk targets and learning settings; throws DataError for bad values.

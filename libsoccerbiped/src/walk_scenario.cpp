@@ -53,6 +53,17 @@ std::string report_to_json(const ScenarioReport& r) {
                 {"steps_taken", r.steps_taken},
                 {"final_heading", r.final_heading},
                 {"tracking_error_rms", r.tracking_error_rms}};
+  nlohmann::json requested = nlohmann::json::array();
+  for (const Footstep& f : r.footsteps) {
+    if (!f.target_W) continue;
+    const Eigen::Vector3d miss = f.p_W - *f.target_W;
+    requested.push_back({{"time", f.time},
+                         {"side", f.side == 0 ? "left" : "right"},
+                         {"target", vec(*f.target_W)},
+                         {"landed", vec(f.p_W)},
+                         {"horizontal_error", std::hypot(miss.x(), miss.y())}});
+  }
+  j["requested_footsteps"] = std::move(requested);
   auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
   if (r.ball) {
     const BallReport& b = *r.ball;
