@@ -19,6 +19,7 @@ sb_embed(controllers/kick.json kKickJson)
 add_library(soccerbiped_core
   src/backend_registry.cpp
   src/ball.cpp
+  src/aim_window.cpp
   src/ball_approach.cpp
   src/ball_prediction.cpp
   src/character_loader.cpp

@@ -127,6 +127,7 @@ ScenarioRun::ScenarioRun(const WalkScenario& sc, const BackendRegistry& backends
     task_.emplace(model_, std::move(sdef), kick ? SoccerSkill::kKick : SoccerSkill::kDribble, sc_.ball_params, target,
                   sc_.kick_distance);
     if (!goal_) task_->single_kick();
+    if (goal_) task_->aim_in_mouth(AimWindow{goal_->center_W(), goal_->line_W(), 0.5 * goal_->width()});
   }
 
   r_.scenario = sc_.name;

@@ -89,6 +89,9 @@ void read_dribble(const JsonNode& n, DribbleDef* d) {
   positive(n, "boost_scale", &d->boost_scale);
   non_negative(n, "boost_time", &d->boost_time);
   positive(n, "lost_distance", &d->lost_distance);
+  if (n.has("aim_in_mouth")) d->aim_in_mouth = n.at("aim_in_mouth").boolean();
+  non_negative(n, "aim_margin", &d->aim_margin);
+  non_negative(n, "aim_angle_margin", &d->aim_angle_margin);
 }
 
 void read_kick(const JsonNode& n, KickDef* k) {

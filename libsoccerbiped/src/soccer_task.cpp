@@ -67,6 +67,14 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
   const double t = s.time;
   const Eigen::Vector2d p_com = s.p_WCom.head<2>();
   const double heading = heading_of(s.bodies[model_.root].q_WB);
+  // Re-aim while going for the ball; hold the aim while dribbling, where a
+  // target that followed the walker's line would let the dribble wander.
+  if (mouth_ && skill_ == SoccerSkill::kDribble && def_.dribble.aim_in_mouth && phase_ != TaskPhase::kDribble) {
+    AimWindow w = *mouth_;
+    w.margin = def_.dribble.aim_margin;
+    w.angle_margin = def_.dribble.aim_angle_margin;
+    target_W_ = aim_point(w, p_com, ball.p_WBl.head<2>());
+  }
   approach_ = approach_ctl_.update(p_com, s.v_WCom.head<2>(), heading, ball.p_WBl.head<2>(), ball.v_WBl.head<2>(), target_W_,
                                    lane_offset(), phase_ != TaskPhase::kDribble);
   const Eigen::Vector2d g = approach_.line_W;

@@ -142,18 +142,22 @@ TEST_CASE("open-field kicks of 5, 10 and 15 m stop within 20% of the commanded d
 }
 
 TEST_CASE("dribbles from varied starts score without a fall", "[scenario][soccer]") {
-  // Trials 0–5 of the eval family dribble (--seed 1), with their run seeds:
-  // ball 1–3 m away within ±90°, goal 15–25 m beyond it within ±30° of the biped's facing.
+  // Trials 0–7 of the eval family dribble (--seed 1), exactly, with their run
+  // seeds: ball 1–3 m away within ±90°, goal 15–25 m beyond it within ±30° of
+  // the biped's facing.
   struct Start {
     Eigen::Vector2d ball, goal;
     std::uint32_t seed;
   };
-  const std::vector<Start> starts = {{{1.451, -0.685}, {24.105, -6.264}, 2701753470u},
-                                     {{0.972, -2.011}, {16.469, 6.306}, 2941674639u},
-                                     {{2.133, -1.277}, {17.276, -0.121}, 3685619865u},
-                                     {{1.014, -0.412}, {21.212, 4.296}, 2182214513u},
-                                     {{0.648, -2.697}, {18.211, -2.041}, 3650098656u},
-                                     {{0.950, -0.849}, {18.839, 6.200}, 2100294601u}};
+  const std::vector<Start> starts = {
+      {{1.4505723419985408, -0.6848126757708898}, {24.1051658939068, -6.264182721220833}, 2701753470u},
+      {{0.9715692138052718, -2.010903535755044}, {16.46888619456514, 6.305708836335551}, 2941674639u},
+      {{2.1330066320575343, -1.277281348450721}, {17.276401780429627, -0.12133916972878178}, 3685619865u},
+      {{1.0137914892219064, -0.4117862287882908}, {21.2123880948233, 4.296345107091954}, 2182214513u},
+      {{0.6477740982086427, -2.6969425813833796}, {18.211043833349567, -2.0407419767821087}, 3650098656u},
+      {{0.950428262885266, -0.8489261441345013}, {18.839196280706112, 6.20006801937195}, 2100294601u},
+      {{0.0473113795945604, 2.459679624825359}, {22.45408768200151, 13.087228772421636}, 3539894192u},
+      {{0.505607594133476, -1.163674383404826}, {16.07085390163745, 0.06527697937636656}, 3268168082u}};
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);
   int scored = 0, falls = 0;
@@ -164,11 +168,11 @@ TEST_CASE("dribbles from varied starts score without a fall", "[scenario][soccer
     falls += r.fell ? 1 : 0;
     scored += r.success ? 1 : 0;
   }
-  // What the dribble achieves (78–88% over 50 starts, 0–2% falls); the issue's
-  // bar is 90% without a fall. (The coordinates are the trials' rounded to 1 mm:
-  // the runs are chaotic, so these are six new starts, not replays.)
-  CHECK(scored >= 4);
-  CHECK(falls <= 1);
+  // The eval scores 8 (ODE) and 6 (Bullet) of these, without a fall; over its
+  // 50 starts the dribble scores 88–90% with one fall per engine. The issue's
+  // bar is 90% without a fall.
+  CHECK(scored >= 6);
+  CHECK(falls == 0);
 }
 
 TEST_CASE("the default dribble: ball 1.5 m ahead, goal 20 m beyond it", "[scenario][soccer]") {

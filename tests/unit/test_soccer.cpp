@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "soccerbiped/aim_window.hpp"
 #include "soccerbiped/ball_approach.hpp"
 #include "soccerbiped/ball_prediction.hpp"
 #include "soccerbiped/data_error.hpp"
@@ -279,4 +280,30 @@ TEST_CASE("skill files: the built-in ones load; bad values name file, path and r
   CHECK_THAT(error_of(R"({"schema": "soccerbiped.soccer/1", "kick": {"reference_speed": 0}})"),
              Contains("kick.json: /kick/reference_speed: "));
   CHECK(kick.kick.distance_speed_gain > 0.0);
+  CHECK(default_dribble_controller().dribble.aim_in_mouth);
+  CHECK_THAT(error_of(R"({"schema": "soccerbiped.soccer/1", "dribble": {"aim_margin": -0.5}})"),
+             Contains("kick.json: /dribble/aim_margin: "));
+  CHECK_THAT(error_of(R"({"schema": "soccerbiped.soccer/1", "dribble": {"aim_in_mouth": 1}})"),
+             Contains("kick.json: /dribble/aim_in_mouth: "));
+}
+
+TEST_CASE("aim in the mouth: along the walker's line through the ball, clear of the posts") {
+  // Goal line x = 20, mouth from y = -3.66 to 3.66.
+  const AimWindow mouth{Eigen::Vector2d(20, 0), Eigen::Vector2d(0, 1), 3.66, 0.5, 0.1};
+  // Straight behind the ball, aimed off-centre: the ray meets the line at y = 1.
+  const Eigen::Vector2d hit = aim_point(mouth, Eigen::Vector2d(0, 0.5), Eigen::Vector2d(10, 0.75));
+  CHECK(hit.x() == Approx(20.0));
+  CHECK(hit.y() == Approx(1.0));
+  // A ray toward a post is held 0.5 m + 0.1 per metre (10 m here) inside it.
+  const Eigen::Vector2d clamped = aim_point(mouth, Eigen::Vector2d(0, -4), Eigen::Vector2d(10, 0));
+  CHECK(clamped.y() == Approx(3.66 - 0.5 - 1.0));
+  // Close to the line the margin is small: almost the whole mouth is open.
+  CHECK(aim_point(mouth, Eigen::Vector2d(18, 0), Eigen::Vector2d(19.5, 3)).y() == Approx(3.66 - 0.5 - 0.05));
+  // Ahead of the ball (the ray runs away from the line): the point nearest the ball.
+  CHECK(aim_point(mouth, Eigen::Vector2d(12, 1.5), Eigen::Vector2d(10, 1.5)).y() == Approx(1.5));
+  CHECK(aim_point(mouth, Eigen::Vector2d(12, 5), Eigen::Vector2d(10, 5)).y() == Approx(3.66 - 0.5 - 1.0));
+  // Walking along the goal line: parallel, the nearest point again.
+  CHECK(aim_point(mouth, Eigen::Vector2d(10, -1), Eigen::Vector2d(10, 0.2)).y() == Approx(0.2));
+  // So far out that the margins close the mouth: its centre.
+  CHECK(aim_point(mouth, Eigen::Vector2d(-40, 1), Eigen::Vector2d(-30, 1)).y() == Approx(0.0));
 }

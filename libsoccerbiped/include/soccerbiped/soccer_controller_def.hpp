@@ -73,6 +73,12 @@ struct DribbleDef {
   double boost_time = 0.1;         ///< [s]
   /// Ball farther than this from the COM, or behind it: approach again [m].
   double lost_distance = 1.2;
+  /// Aim anywhere in the goal mouth the walker lines up with (see
+  /// aim_window.hpp), keeping aim_margin [m] plus aim_angle_margin per metre
+  /// of distance clear of the posts. Off: always the mouth's centre.
+  bool aim_in_mouth = true;
+  double aim_margin = 0.5;
+  double aim_angle_margin = 0.15;
 };
 
 /// A kick: a walking step reshaped into a strike.

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "soccerbiped/aim_window.hpp"
 #include "soccerbiped/ball.hpp"
 #include "soccerbiped/ball_approach.hpp"
 #include "soccerbiped/character_model.hpp"
@@ -63,6 +64,9 @@ class SoccerTask {
   }
   /// On an open field the one kick is the measurement: no second attempt.
   void single_kick() { def_.kick.attempts = 1; }
+  /// A dribble into a goal: aim at the part of the mouth the walker lines up
+  /// with (DribbleDef::aim_in_mouth) instead of the fixed target.
+  void aim_in_mouth(const AimWindow& mouth) { mouth_ = mouth; }
 
   TaskPhase phase() const { return phase_; }
   SoccerSkill skill() const { return skill_; }
@@ -84,6 +88,7 @@ class SoccerTask {
   SoccerSkill skill_;
   BallParams ball_;
   Eigen::Vector2d target_W_;
+  std::optional<AimWindow> mouth_;
   std::optional<double> kick_distance_;
   BallApproach approach_ctl_;
   KickStep kick_;
