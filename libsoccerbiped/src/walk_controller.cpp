@@ -156,7 +156,7 @@ void WalkController::bind(const CharacterModel& model) {
       fel_may_learn_[j] = false;
       warnings_.push_back(fmt::format(
           "{}: FEL off on joint {}: its kp {:.0f} N·m/rad is below {} × the {:.0f} N·m/rad gravity stiffness "
-          "of the load it holds up (\"fel\": \"min_gravity_ratio\"); phase-indexed learning does not settle there",
+          "of the load it holds up (fel.min_gravity_ratio); phase-indexed learning does not settle there",
           def_.source, model.joints[j].name, kp_tip, def_.fel.min_gravity_ratio, k_gravity));
     }
   }
