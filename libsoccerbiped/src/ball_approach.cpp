@@ -20,12 +20,15 @@ double speed_for_turn(const ApproachDef& d, double turn, double speed) {
 ApproachOutput BallApproach::update(const Eigen::Vector2d& p_WCom, const Eigen::Vector2d& v_WCom, double heading,
                                     const Eigen::Vector2d& p_WBall,
                                     const Eigen::Vector2d& v_WBall, const Eigen::Vector2d& target_W,
-                                    double lane_offset, bool predict) const {
+                                    double lane_offset, bool predict, bool short_of_target) const {
   ApproachOutput out;
   // Aim at where a rolling ball will be when we can get there.
   out.aim_ball_W = predict && v_WBall.norm() > 0.05
                        ? intercept_rolling_ball(p_WBall, v_WBall, ball_, p_WCom, def_.intercept_speed).p_W
                        : p_WBall;
+  // A ball that will roll past the target (into the goal) is not met beyond
+  // it: the line from there would point back at the walker.
+  if (short_of_target && (target_W - out.aim_ball_W).dot(target_W - p_WBall) <= 0.0) out.aim_ball_W = p_WBall;
   Eigen::Vector2d g = target_W - out.aim_ball_W;
   if (g.norm() < 1e-6) g = Eigen::Vector2d(std::cos(heading), std::sin(heading));
   g.normalize();

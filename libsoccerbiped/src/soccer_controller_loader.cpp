@@ -92,6 +92,7 @@ void read_dribble(const JsonNode& n, DribbleDef* d) {
   if (n.has("aim_in_mouth")) d->aim_in_mouth = n.at("aim_in_mouth").boolean();
   non_negative(n, "aim_margin", &d->aim_margin);
   non_negative(n, "aim_angle_margin", &d->aim_angle_margin);
+  non_negative(n, "finish_distance", &d->finish_distance);
 }
 
 void read_kick(const JsonNode& n, KickDef* k) {

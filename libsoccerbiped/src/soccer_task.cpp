@@ -70,13 +70,10 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
   // Re-aim while going for the ball; hold the aim while dribbling, where a
   // target that followed the walker's line would let the dribble wander.
   if (mouth_ && skill_ == SoccerSkill::kDribble && def_.dribble.aim_in_mouth && phase_ != TaskPhase::kDribble) {
-    AimWindow w = *mouth_;
-    w.margin = def_.dribble.aim_margin;
-    w.angle_margin = def_.dribble.aim_angle_margin;
-    target_W_ = aim_point(w, p_com, ball.p_WBl.head<2>());
+    target_W_ = aim_point(*mouth_, p_com, ball.p_WBl.head<2>());
   }
   approach_ = approach_ctl_.update(p_com, s.v_WCom.head<2>(), heading, ball.p_WBl.head<2>(), ball.v_WBl.head<2>(), target_W_,
-                                   lane_offset(), phase_ != TaskPhase::kDribble);
+                                   lane_offset(), phase_ != TaskPhase::kDribble, phase_ == TaskPhase::kApproach);
   const Eigen::Vector2d g = approach_.line_W;
   const Eigen::Vector2d n(-g.y(), g.x());
   const Side swing = walk.swing_side();
@@ -140,9 +137,10 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
           std::abs(lateral) <= def_.kick.lateral_window && ball.v_WBl.head<2>().norm() < 0.5) {
         const double distance =
             kick_distance_ ? *kick_distance_ : def_.kick.goal_distance_factor * (target_W_ - b).norm();
-        const double strength = skill_ == SoccerSkill::kKick
-                                    ? kick_strength_for_distance(def_.kick, distance, v_along)
-                                    : def_.dribble.tap_strength;
+        // Close to the goal the dribble's last touch is a shot.
+        const bool shot = skill_ == SoccerSkill::kKick || (target_W_ - b).norm() < def_.dribble.finish_distance;
+        const double strength =
+            shot ? kick_strength_for_distance(def_.kick, distance, v_along) : def_.dribble.tap_strength;
         kick_.begin(strength);
         if (skill_ == SoccerSkill::kDribble) ++taps_;
         KickRecord k;

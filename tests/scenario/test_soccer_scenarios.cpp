@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "soccerbiped/soccer_controller_loader.hpp"
 #include "soccerbiped/walk_scenario.hpp"
 #include "test_backends.hpp"
 
@@ -169,8 +170,8 @@ TEST_CASE("dribbles from varied starts score without a fall", "[scenario][soccer
     scored += r.success ? 1 : 0;
   }
   // The eval scores 8 (ODE) and 6 (Bullet) of these, without a fall; over its
-  // 50 starts the dribble scores 88–90% with one fall per engine. The issue's
-  // bar is 90% without a fall.
+  // 50 starts the dribble scores 94% (ODE, no fall) and 86% (Bullet, two
+  // falls). The issue's bar is 90% without a fall.
   CHECK(scored >= 6);
   CHECK(falls == 0);
 }
@@ -187,6 +188,22 @@ TEST_CASE("the default dribble: ball 1.5 m ahead, goal 20 m beyond it", "[scenar
   REQUIRE(r.ball->first_touch_time);
   CHECK(r.ball->max_distance_from_com < 3.0);
   CHECK(r.success);
+
+  // With a finishing shot from 8 m the last touch is a kick: the ball is
+  // struck harder than any tap and the goal comes sooner.
+  WalkScenario shoot = dribble(backend, {1.5, 0.0}, {21.5, 0.0});
+  shoot.soccer = default_dribble_controller();
+  shoot.soccer->dribble.finish_distance = 8.0;
+  const ScenarioReport f = run_walk_scenario(shoot, backends());
+  CHECK_FALSE(f.fell);
+  REQUIRE(f.goal);
+  CHECK(f.goal->scored);
+  REQUIRE(f.ball);
+  CHECK(f.ball->touches >= 3);
+  CHECK(f.ball->max_speed > r.ball->max_speed + 1.5);
+  REQUIRE(f.goal->time);
+  REQUIRE(r.goal->time);
+  CHECK(*f.goal->time < *r.goal->time - 2.0);
 }
 
 TEST_CASE("a soccer run is deterministic", "[scenario][soccer]") {

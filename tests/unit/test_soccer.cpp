@@ -238,6 +238,26 @@ TEST_CASE("the approach: behind the ball on its line, walk on; off it, side-step
   CHECK(std::abs(ahead.heading) > 1.5);
 }
 
+TEST_CASE("a ball rolling past the target is followed where it is, not met beyond the target") {
+  ApproachDef def;
+  const BallApproach approach(def, BallParams{});
+  const Eigen::Vector2d walker(0.0, 0.0), still(0.0, 0.0), target(4.0, 0.0);
+  // Rolling at 3 m/s toward a target 2 m on: the intercept would lie past it.
+  const Eigen::Vector2d ball(2.0, 0.0), v_ball(3.0, 0.0);
+  REQUIRE(intercept_rolling_ball(ball, v_ball, BallParams{}, walker, def.intercept_speed).p_W.x() > target.x());
+  const ApproachOutput out = approach.update(walker, still, 0.0, ball, v_ball, target, 0.0);
+  CHECK(out.aim_ball_W.isApprox(ball));
+  CHECK(out.line_W.isApprox(Eigen::Vector2d::UnitX()));
+  CHECK(out.along == Approx(-2.0));
+  CHECK(out.aligned);
+  // Asked to (a kick's follow-through), it keeps the prediction.
+  const ApproachOutput raw = approach.update(walker, still, 0.0, ball, v_ball, target, 0.0, true, false);
+  CHECK(raw.aim_ball_W.x() > target.x());
+  // Short of the target the prediction still leads the ball.
+  const ApproachOutput slow = approach.update(walker, still, 0.0, ball, Eigen::Vector2d(0.5, 0.0), Eigen::Vector2d(20.0, 0.0), 0.0);
+  CHECK(slow.aim_ball_W.x() > ball.x());
+}
+
 TEST_CASE("the approach slows down to turn: full speed facing its way, turn speed facing away") {
   ApproachDef def;
   def.turn_slow = {0.5, 1.2};
@@ -285,6 +305,8 @@ TEST_CASE("skill files: the built-in ones load; bad values name file, path and r
              Contains("kick.json: /dribble/aim_margin: "));
   CHECK_THAT(error_of(R"({"schema": "soccerbiped.soccer/1", "dribble": {"aim_in_mouth": 1}})"),
              Contains("kick.json: /dribble/aim_in_mouth: "));
+  CHECK_THAT(error_of(R"({"schema": "soccerbiped.soccer/1", "dribble": {"finish_distance": -2}})"),
+             Contains("kick.json: /dribble/finish_distance: "));
 }
 
 TEST_CASE("aim in the mouth: along the walker's line through the ball, clear of the posts") {

@@ -38,10 +38,13 @@ class BallApproach {
   /// `p_WCom`, `v_WCom` COM position and velocity, `heading` the pelvis heading [rad]; `p_WBall`, `v_WBall` the
   /// ball's centre and velocity (horizontal parts used); `target_W` where the
   /// ball should go. `lane_offset` overrides def.lane_offset (the kick picks a lane).
+  /// `short_of_target`: a ball predicted to roll past the target (into the
+  /// goal) is aimed at where it is, so the line does not point back at the
+  /// walker; off, the prediction is used as it is (a kick's follow-through).
   ApproachOutput update(const Eigen::Vector2d& p_WCom, const Eigen::Vector2d& v_WCom, double heading,
                         const Eigen::Vector2d& p_WBall,
                         const Eigen::Vector2d& v_WBall, const Eigen::Vector2d& target_W, double lane_offset,
-                        bool predict = true) const;
+                        bool predict = true, bool short_of_target = true) const;
 
   const ApproachDef& def() const { return def_; }
 

@@ -79,6 +79,9 @@ struct DribbleDef {
   bool aim_in_mouth = true;
   double aim_margin = 0.5;
   double aim_angle_margin = 0.15;
+  /// With the ball this close to the aim point in the goal [m], a tap is a
+  /// shot: a kick planned for the distance, as the kick skill's (0: never).
+  double finish_distance = 0.0;
 };
 
 /// A kick: a walking step reshaped into a strike.

@@ -66,7 +66,12 @@ class SoccerTask {
   void single_kick() { def_.kick.attempts = 1; }
   /// A dribble into a goal: aim at the part of the mouth the walker lines up
   /// with (DribbleDef::aim_in_mouth) instead of the fixed target.
-  void aim_in_mouth(const AimWindow& mouth) { mouth_ = mouth; }
+  /// The margins come from the skill's DribbleDef.
+  void aim_in_mouth(const AimWindow& mouth) {
+    mouth_ = mouth;
+    mouth_->margin = def_.dribble.aim_margin;
+    mouth_->angle_margin = def_.dribble.aim_angle_margin;
+  }
 
   TaskPhase phase() const { return phase_; }
   SoccerSkill skill() const { return skill_; }
