@@ -21,6 +21,7 @@ add_library(soccerbiped_core
   src/ball.cpp
   src/aim_window.cpp
   src/ball_approach.cpp
+  src/ball_impact.cpp
   src/ball_prediction.cpp
   src/character_loader.cpp
   src/character_model.cpp

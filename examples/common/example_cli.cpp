@@ -67,17 +67,29 @@ void apply_common_options(const CommonOptions& o, WalkScenario* s) {
   }
 }
 
+void add_learning_options(CLI::App& app, LearningOptions& o) {
+  app.add_option("--fel", o.fel, "feedback error learning: on|off (default: the controller's)");
+  app.add_option("--gain-scale", o.gain_scale, "multiply every PD gain (e.g. 0.5 for low-gain control)")
+      ->capture_default_str();
+  app.add_option("--fel-load", o.fel_load, "start from learned feed-forward tables (JSON)");
+  app.add_option("--fel-save", o.fel_save, "write the learned tables at the end (JSON)");
+}
+
+void apply_learning_options(const LearningOptions& o, WalkScenario* s) {
+  if (o.fel == "on") s->fel = true;
+  else if (o.fel == "off") s->fel = false;
+  else if (!o.fel.empty()) throw DataError("--fel", o.fel, "expected on or off");
+  s->gain_scale = require_positive(o.gain_scale, "--gain-scale");
+  s->fel_load_path = o.fel_load;
+  s->fel_save_path = o.fel_save;
+}
+
 void add_walk_options(CLI::App& app, WalkOptions& o) {
   app.add_option("--speed", o.speed, "forward speed [m/s] (default: the controller's)");
   app.add_option("--heading", o.heading, "heading to walk [rad], about z")->capture_default_str();
   app.add_option("--turn", o.turns, "T,RAD: from time T walk with heading RAD; repeatable");
   app.add_option("--speed-at", o.speeds, "T,V: from time T walk at V m/s; repeatable");
   app.add_option("--sideways-at", o.laterals, "T,V: from time T step sideways at V m/s (+ left); repeatable");
-  app.add_option("--fel", o.fel, "feedback error learning: on|off (default: the controller's)");
-  app.add_option("--gain-scale", o.gain_scale, "multiply every PD gain (e.g. 0.5 for low-gain control)")
-      ->capture_default_str();
-  app.add_option("--fel-load", o.fel_load, "start from learned feed-forward tables (JSON)");
-  app.add_option("--fel-save", o.fel_save, "write the learned tables at the end (JSON)");
   app.add_option("--footstep", o.footsteps,
                  "X,Y: request the next step's ankle X forward of the stance ankle and Y toward the swing side [m]; "
                  "repeatable, taken in order. Experimental: the swing then follows the request by leg IK without "
@@ -89,12 +101,6 @@ void add_walk_options(CLI::App& app, WalkOptions& o) {
 void apply_walk_options(const CLI::App& app, const WalkOptions& o, WalkScenario* s) {
   if (app.count("--speed")) s->speed = require_finite(o.speed, "--speed");
   s->command.heading = require_finite(o.heading, "--heading");
-  if (o.fel == "on") s->fel = true;
-  else if (o.fel == "off") s->fel = false;
-  else if (!o.fel.empty()) throw DataError("--fel", o.fel, "expected on or off");
-  s->gain_scale = require_positive(o.gain_scale, "--gain-scale");
-  s->fel_load_path = o.fel_load;
-  s->fel_save_path = o.fel_save;
   for (const std::string& t : o.turns) {
     const auto v = parse_number_list(t, 2, "--turn");
     s->headings.push_back({v[0], v[1]});

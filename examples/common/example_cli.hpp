@@ -34,14 +34,18 @@ struct SoccerOptions {
   std::string walk_controller;
 };
 
+/// Low-gain control and feedback error learning (every program).
+struct LearningOptions {
+  std::string fel;         // "on", "off" or "" (the controller's)
+  double gain_scale = 1.0;
+  std::string fel_load, fel_save;
+};
+
 /// The walk's own options (soccerbiped-walk; the viewer's --scenario walk).
 struct WalkOptions {
   double speed = -1.0;     // set only when --speed is given
   double heading = 0.0;
   std::vector<std::string> turns, speeds, laterals;  // "T,RAD", "T,V", "T,V"
-  std::string fel;         // "on", "off" or "" (the controller's)
-  double gain_scale = 1.0;
-  std::string fel_load, fel_save;
   std::vector<std::string> footsteps;  // "X,Y", in order
   double footsteps_from = 5.0;
 };
@@ -55,12 +59,17 @@ void apply_common_options(const CommonOptions& o, WalkScenario* scenario);
 /// Adds the soccer options; `kick` adds --target and --distance.
 void add_soccer_options(CLI::App& app, SoccerOptions& o, bool kick);
 
+/// Adds --fel, --gain-scale, --fel-load and --fel-save.
+void add_learning_options(CLI::App& app, LearningOptions& o);
+
+/// Fills the scenario's gain scale and learning settings; throws DataError for bad values.
+void apply_learning_options(const LearningOptions& o, WalkScenario* s);
+
 /// Adds the walk options (--speed, --heading, --turn, --speed-at,
-/// --sideways-at, --fel, --gain-scale, --fel-load, --fel-save, --footstep,
-/// --footsteps-from).
+/// --sideways-at, --footstep, --footsteps-from).
 void add_walk_options(CLI::App& app, WalkOptions& o);
 
-/// Fills the walk targets and learning settings; throws DataError for bad values.
+/// Fills the walk targets; throws DataError for bad values.
 void apply_walk_options(const CLI::App& app, const WalkOptions& o, WalkScenario* s);
 
 /// Fills the soccer part of the scenario: skill, ball, goal (defaults from

@@ -13,12 +13,15 @@ int main(int argc, char** argv) {
   examples::add_common_options(app, common);
   examples::SoccerOptions soccer;
   examples::add_soccer_options(app, soccer, /*kick=*/true);
+  examples::LearningOptions learning;
+  examples::add_learning_options(app, learning);
 
   return examples::guarded_main(app, argc, argv, [&] {
     WalkScenario s;
     s.skill = ScenarioSkill::kKick;
     examples::apply_common_options(common, &s);
     examples::apply_soccer_options(common, soccer, ScenarioSkill::kKick, &s);
+    examples::apply_learning_options(learning, &s);
     return examples::finish(common, run_walk_scenario(s, builtin_backends()));
   });
 }

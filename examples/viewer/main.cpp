@@ -49,6 +49,8 @@ int main(int argc, char** argv) {
   examples::add_common_options(app, common);
   examples::WalkOptions walk;
   examples::add_walk_options(app, walk);
+  examples::LearningOptions learning;
+  examples::add_learning_options(app, learning);
   examples::SoccerOptions soccer;
   examples::add_soccer_options(app, soccer, /*kick=*/true);
 
@@ -78,8 +80,7 @@ int main(int argc, char** argv) {
              "Exit status: 0 done, 1 no OpenGL display, 2 bad input.");
 
   return examples::guarded_main(app, argc, argv, [&] {
-    const std::vector<std::string> walk_only = {"--speed", "--heading", "--turn", "--speed-at", "--sideways-at",
-                                                "--fel", "--gain-scale", "--fel-load", "--fel-save"};
+    const std::vector<std::string> walk_only = {"--speed", "--heading", "--turn", "--speed-at", "--sideways-at"};
     const std::vector<std::string> soccer_only = {"--ball", "--goal", "--goal-width", "--walk-controller"};
     const std::vector<std::string> kick_only = {"--target", "--distance"};
     WalkScenario& s = view.scenario;
@@ -88,6 +89,7 @@ int main(int argc, char** argv) {
       reject(app, kick_only, "only for --scenario kick");
       examples::apply_common_options(common, &s);
       examples::apply_walk_options(app, walk, &s);
+      examples::apply_learning_options(learning, &s);
     } else if (scenario == "dribble" || scenario == "kick") {
       const bool kick = scenario == "kick";
       reject(app, walk_only, "only for --scenario walk");
@@ -96,6 +98,7 @@ int main(int argc, char** argv) {
       s.skill = kick ? ScenarioSkill::kKick : ScenarioSkill::kDribble;
       examples::apply_common_options(common, &s);
       examples::apply_soccer_options(common, soccer, s.skill, &s);
+      examples::apply_learning_options(learning, &s);
     } else {
       throw DataError("--scenario", scenario, "expected walk, dribble or kick");
     }

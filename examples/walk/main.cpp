@@ -12,11 +12,14 @@ int main(int argc, char** argv) {
   examples::add_common_options(app, common);
   examples::WalkOptions walk;
   examples::add_walk_options(app, walk);
+  examples::LearningOptions learning;
+  examples::add_learning_options(app, learning);
 
   return examples::guarded_main(app, argc, argv, [&] {
     WalkScenario s;
     examples::apply_common_options(common, &s);
     examples::apply_walk_options(app, walk, &s);
+    examples::apply_learning_options(learning, &s);
     return examples::finish(common, run_walk_scenario(s, builtin_backends()));
   });
 }

@@ -35,6 +35,7 @@ void FeedbackErrorLearner::commit(int c) {
     Eigen::Vector3d& ff = table_[static_cast<std::size_t>(c) * bins_ + open_bin_[c]];
     const Eigen::Vector3d mean_fb = sum_[c] / count_[c];
     ff = (1.0 - rate_) * ff + rate_ * (ff + mean_fb);
+    ++updates_;
   }
   sum_[c].setZero();
   count_[c] = 0;

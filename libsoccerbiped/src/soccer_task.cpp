@@ -213,6 +213,7 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
   if (phase_ == TaskPhase::kDone && !done_heading_) done_heading_ = walk.heading_reference();
 
   WalkCommand c;
+  c.ball_step = tap_this_step_ || phase_ == TaskPhase::kKick;
   c.heading = approach_.heading;
   c.speed = approach_.speed;
   c.lateral_speed = approach_.lateral_speed;

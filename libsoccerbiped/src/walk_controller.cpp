@@ -16,6 +16,11 @@ namespace {
 // WorldConfig's default gravity [m/s²]: the FEL stiffness margin needs no more.
 constexpr double kGravity = 9.8;
 
+// Below this impulse [N·s] a ball contact (a graze, or its first instant) is
+// not an impact: dividing its feedback by so small a number would only add noise.
+// A tap takes 0.7–1.2 N·s (measured, default ball).
+constexpr double kMinImpulse = 0.1;
+
 // The joint a SWING_/STANCE_ name means in a stance, or the name itself.
 std::string resolve_joint_name(const std::string& name, Side stance) {
   const char* stance_prefix = stance == Side::kLeft ? "l" : "r";
@@ -142,8 +147,16 @@ void WalkController::bind(const CharacterModel& model) {
     const int m = model.joint_index(name);
     mirror_joint_[j] = m >= 0 ? m : static_cast<int>(j);
   }
-  if (def_.fel.enabled)
-    fel_ = FeedbackErrorLearner(static_cast<int>(def_.states.size() * (nj + 1)), def_.fel.bins, def_.fel.rate);
+  if (def_.fel.enabled) {
+    // Channels: per context (plain or ball step), state and joint (+ the root);
+    // then, ball-aware, one impact channel per joint (+ the root).
+    const int per_context = static_cast<int>(def_.states.size() * (nj + 1));
+    fel_contexts_ = def_.fel.ball_aware ? 2 : 1;
+    fel_impact_base_ = def_.fel.ball_aware ? fel_contexts_ * per_context : -1;
+    const int channels = fel_contexts_ * per_context + (def_.fel.ball_aware ? static_cast<int>(nj) + 1 : 0);
+    fel_ = FeedbackErrorLearner(channels, def_.fel.bins, def_.fel.rate);
+    impact_ = BallImpactTracker(def_.fel.impact_window, kMinImpulse);
+  }
   fel_may_learn_.assign(nj, true);
   for (std::size_t j = 0; j < nj; ++j) {
     const bool leg = stance_leg_[0][j] || stance_leg_[1][j];
@@ -293,8 +306,26 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
   const bool fel_on = def_.fel.enabled;
   const int nj = static_cast<int>(m.joints.size());
   const bool right = stance_ == Side::kRight;
-  auto fel_channel = [&](int j) { return state_ * (nj + 1) + (j == nj ? nj : (right ? mirror_joint_[j] : j)); };
+  const int context = fel_contexts_ > 1 && command.ball_step ? 1 : 0;
+  auto role = [&](int j) { return j == nj ? nj : (right ? mirror_joint_[j] : j); };
+  auto fel_channel = [&](int j) {
+    return (context * static_cast<int>(def_.states.size()) + state_) * (nj + 1) + role(j);
+  };
   const bool swing_foot_airborne = state.foot_grf_W[sw].z() < def_.contact_force;
+  const bool steady = std::abs(wrap_angle(command.heading - heading)) <= def_.fel.max_heading_error;
+  // Ball-aware learning: the impulse of the foot–ball contact under way.
+  if (fel_on && fel_impact_base_ >= 0) {
+    Eigen::Vector3d f_ball_W = Eigen::Vector3d::Zero();
+    bool touching = false;
+    for (const BodyState& b : state.bodies) {
+      f_ball_W += b.contact.from_ball_W;
+      touching |= b.contact.touches_ball;
+    }
+    impact_.update(touching, f_ball_W, dt_);
+  }
+  const bool in_impact = fel_on && fel_impact_base_ >= 0 && impact_.active();
+  const double impulse_Ns = impact_.impulse();
+  const double impact_phase = impact_.phase();
   auto apply_fel = [&](int j, Eigen::Vector3d* tau) {
     const int ch = fel_channel(j);
     Eigen::Vector3d fb_C = q_WC.conjugate() * *tau;
@@ -302,7 +333,16 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
     Eigen::Vector3d ff_C = fel_.feedforward(ch, phi);
     // The swing leg learns only in the air: once its foot is down, its errors
     // are the ground's doing, as in the stance leg.
-    if (j == nj || !stance_leg_[sw][j] || swing_foot_airborne) fel_.observe(ch, phi, fb_C);
+    const bool may_observe = steady && (j == nj || !stance_leg_[sw][j] || swing_foot_airborne);
+    if (in_impact) {
+      // After an impact the feedback is the impact's: learn it per N·s over
+      // the time since contact, and leave the phase tables ball-free.
+      const int ich = fel_impact_base_ + role(j);
+      ff_C += impulse_Ns * fel_.feedforward(ich, impact_phase);
+      if (may_observe) fel_.observe(ich, impact_phase, fb_C / impulse_Ns);
+    } else if (may_observe) {
+      fel_.observe(ch, phi, fb_C);
+    }
     if (right) ff_C = mirror_sagittal(ff_C);
     *tau += q_WC * ff_C;
   };

@@ -180,6 +180,17 @@ WalkControllerDef parse_document(const nlohmann::json& doc, const std::string& s
       def.fel.rate = f.at("rate").number();
       if (!(def.fel.rate > 0 && def.fel.rate <= 1)) f.at("rate").fail("must be in (0, 1]");
     }
+    if (f.has("max_heading_error")) {
+      def.fel.max_heading_error = f.at("max_heading_error").number();
+      if (!(def.fel.max_heading_error > 0 && def.fel.max_heading_error <= M_PI))
+        f.at("max_heading_error").fail("must be in (0, pi] rad");
+    }
+    if (f.has("ball_aware")) def.fel.ball_aware = f.at("ball_aware").boolean();
+    if (f.has("impact_window")) {
+      def.fel.impact_window = f.at("impact_window").number();
+      if (!(def.fel.impact_window > 0 && def.fel.impact_window <= 2))
+        f.at("impact_window").fail("must be in (0, 2] s");
+    }
   }
 
   const JsonNode states = root.at("states");

@@ -8,7 +8,10 @@
 
 #include <catch2/catch.hpp>
 
+#include "soccerbiped/character_loader.hpp"
+#include "soccerbiped/scenario_run.hpp"
 #include "soccerbiped/soccer_controller_loader.hpp"
+#include "soccerbiped/walk_controller_loader.hpp"
 #include "soccerbiped/walk_scenario.hpp"
 #include "test_backends.hpp"
 
@@ -218,4 +221,59 @@ TEST_CASE("a soccer run is deterministic", "[scenario][soccer]") {
   CHECK(a.ball->end == b.ball->end);
   CHECK(a.biped_end == b.biped_end);
   CHECK(a.ball->touches == b.ball->touches);
+}
+
+TEST_CASE("ball-aware FEL learns ball steps and impacts apart and leaves a walk without a ball as it was",
+          "[scenario][soccer]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  const CharacterModel& model = default_character();
+  WalkControllerDef def = default_walk_controller(model);
+  def.fel.enabled = true;
+  const int per_context = static_cast<int>(def.states.size() * (model.joints.size() + 1));
+  // Entries of channels [from, to) that are not zero.
+  auto learned = [&](const FeedbackErrorLearner& fel, int from, int to) {
+    int n = 0;
+    for (int c = from; c < to; ++c)
+      for (int b = 0; b < fel.bins(); ++b) n += !fel.feedforward(c, (b + 0.5) / fel.bins()).isZero();
+    return n;
+  };
+  auto run_to_end = [&](WalkScenario s) {
+    auto run = std::make_unique<ScenarioRun>(s, backends());
+    while (!run->finished()) run->step();
+    REQUIRE_FALSE(run->report().fell);
+    return run;
+  };
+
+  // Without a ball: the plain tables come out exactly as without ball awareness.
+  WalkScenario walk;
+  walk.backend = backend;
+  walk.duration = 10.0;
+  walk.controller = def;
+  const auto plain = run_to_end(walk);
+  def.fel.ball_aware = true;
+  walk.controller = def;
+  const auto aware = run_to_end(walk);
+  const FeedbackErrorLearner& p = plain->controller().fel();
+  const FeedbackErrorLearner& a = aware->controller().fel();
+  REQUIRE(a.channels() == 2 * per_context + per_context / static_cast<int>(def.states.size()));
+  bool same = true;
+  for (int c = 0; c < per_context; ++c)
+    for (int b = 0; b < p.bins(); ++b)
+      same &= p.feedforward(c, (b + 0.5) / p.bins()) == a.feedforward(c, (b + 0.5) / a.bins());
+  CHECK(same);
+  CHECK(learned(a, 0, per_context) > 100);
+  CHECK(learned(a, per_context, a.channels()) == 0);
+
+  // Dribbling: the tap steps and the impacts fill tables of their own.
+  WalkScenario d = dribble(backend, {1.5, 0.0}, {21.5, 0.0});
+  d.duration = 20.0;
+  d.controller = def;
+  const auto dribbling = run_to_end(d);
+  const FeedbackErrorLearner& f = dribbling->controller().fel();
+  REQUIRE(dribbling->task()->taps() > 0);
+  INFO("ball-step entries " << learned(f, per_context, 2 * per_context) << ", impact entries "
+                            << learned(f, 2 * per_context, f.channels()));
+  CHECK(learned(f, per_context, 2 * per_context) > 100);
+  CHECK(learned(f, 2 * per_context, f.channels()) > 50);
 }

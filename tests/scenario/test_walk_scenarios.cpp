@@ -2,12 +2,14 @@
 // seconds of simulated time, asserting the outcomes (never wall time).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <catch2/catch.hpp>
 
 #include "soccerbiped/character_loader.hpp"
 #include "soccerbiped/heading.hpp"
+#include "soccerbiped/scenario_run.hpp"
 #include "soccerbiped/walk_controller_loader.hpp"
 #include "soccerbiped/walk_scenario.hpp"
 #include "test_backends.hpp"
@@ -241,4 +243,35 @@ TEST_CASE("FEL skips a joint whose servo barely holds its load up", "[scenario]"
   def.fel.min_gravity_ratio = 2.0;
   for (JointGainsDef& g : def.joint_gains) g.gains.kp *= 2.0;
   CHECK_FALSE(warns_spine(WalkController(default_character(), def, 1.0 / 2000.0)));  // 300 ≥ 2 × 143
+}
+
+TEST_CASE("FEL learns nothing while the walk turns", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  // Updates 5–6 s (straight) and 7–8.5 s (turning to a heading π away at
+  // 1 rad/s: the error stays above 0.2 rad until about 9 s).
+  auto updates = [&](double max_heading_error) {
+    WalkScenario s = walk(backend, 9.0);
+    WalkControllerDef def = default_walk_controller(default_character());
+    def.fel.enabled = true;
+    def.fel.max_heading_error = max_heading_error;
+    s.controller = def;
+    s.headings.push_back({6.0, M_PI});
+    ScenarioRun run(s, backends());
+    std::array<long, 4> at{};
+    const std::array<double, 4> times{5.0, 6.0, 7.0, 8.5};
+    std::size_t next = 0;
+    while (!run.finished()) {
+      run.step();
+      if (next < times.size() && run.time() >= times[next]) at[next++] = run.controller().fel().updates();
+    }
+    REQUIRE_FALSE(run.report().fell);
+    return std::make_pair(at[1] - at[0], at[3] - at[2]);
+  };
+  const auto gated = updates(0.2), ungated = updates(M_PI);
+  INFO("updates straight / turning: gated " << gated.first << " / " << gated.second << ", ungated " << ungated.first
+                                            << " / " << ungated.second);
+  CHECK(gated.first > 100);
+  CHECK(gated.second == 0);
+  CHECK(ungated.second > 100);
 }

@@ -3,12 +3,15 @@
 // feedback into the feed-forward table.
 
 #include <cmath>
+#include <random>
 
 #include <catch2/catch.hpp>
 
-#include "soccerbiped/data_error.hpp"
+#include "soccerbiped/ball_impact.hpp"
 #include "soccerbiped/character_loader.hpp"
+#include "soccerbiped/data_error.hpp"
 #include "soccerbiped/feedback_error_learning.hpp"
+#include "soccerbiped/walk_controller.hpp"
 #include "soccerbiped/walk_controller_loader.hpp"
 
 using namespace soccerbiped;
@@ -54,6 +57,52 @@ class Pendulum {
 
  private:
   FeedbackErrorLearner fel_;
+  double theta_ = 0.0, omega_ = 0.0;
+};
+
+// A servo held at θ = 0 is struck: the contact pushes with f(t) = J·g(t), a
+// half-sine pulse of unit area over 20 ms, for impulses J of different size.
+// The impact learner sees what the walk controller sees: the contact force of
+// the last step, through a BallImpactTracker.
+class StruckServo {
+ public:
+  // `per_impulse`: learn and play back per N·s of impulse (the ball-aware
+  // scheme); otherwise the table is learned and played back as it is.
+  explicit StruckServo(bool per_impulse, bool learn) : fel_(1, 100, 0.1), per_impulse_(per_impulse) {
+    fel_.set_learning(learn);
+  }
+
+  // One impact of impulse J and the 0.4 s after it; returns the RMS feedback
+  // torque over the impact window [N·m].
+  double strike(double impulse) {
+    const double dt = 1.0 / 2000.0, inertia = 0.5, kp = 200.0, kd = 20.0, contact = 0.02;
+    double fb_sq = 0.0, f_last = 0.0;
+    int n = 0;
+    for (int i = 0; i < 800; ++i) {
+      const double t = i * dt;
+      tracker_.update(f_last > 0.0, Eigen::Vector3d(f_last, 0, 0), dt);
+      const double fb = -kp * theta_ - kd * omega_;
+      double ff = 0.0;
+      if (tracker_.active()) {
+        const double scale = per_impulse_ ? tracker_.impulse() : 1.0;
+        ff = scale * fel_.feedforward(0, tracker_.phase()).x();
+        fel_.observe(0, tracker_.phase(), Eigen::Vector3d(fb / scale, 0, 0));
+        fb_sq += fb * fb;
+        ++n;
+      }
+      const double f = t < contact ? impulse * M_PI / (2 * contact) * std::sin(M_PI * t / contact) : 0.0;
+      omega_ += dt * (fb + ff + f) / inertia;
+      theta_ += dt * omega_;
+      f_last = f;
+    }
+    fel_.flush();
+    return std::sqrt(fb_sq / std::max(n, 1));
+  }
+
+ private:
+  FeedbackErrorLearner fel_;
+  BallImpactTracker tracker_{0.3, 0.1};
+  bool per_impulse_;
   double theta_ = 0.0, omega_ = 0.0;
 };
 
@@ -117,4 +166,87 @@ TEST_CASE("the controller file's FEL stiffness margin is read and checked") {
   } catch (const DataError& e) {
     CHECK(std::string(e.what()).find("/fel/min_gravity_ratio") != std::string::npos);
   }
+}
+
+TEST_CASE("the ball impact tracker times a contact from its start and integrates its impulse") {
+  BallImpactTracker impact(0.3, 0.1);
+  const double dt = 0.001;
+  CHECK(impact.age() < 0.0);
+  impact.update(false, Eigen::Vector3d(50, 0, 0), dt);  // a force without contact starts nothing
+  CHECK(impact.age() < 0.0);
+  CHECK_FALSE(impact.active());
+  // 10 ms at 60 N forward and 80 N up: 0.6 and 0.8 N·s, |J| = 1 N·s.
+  for (int i = 0; i < 10; ++i) impact.update(true, Eigen::Vector3d(60, 0, 80), dt);
+  CHECK(impact.impulse() == Approx(1.0));
+  CHECK(impact.age() == Approx(0.009));
+  CHECK(impact.active());
+  CHECK(impact.phase() == Approx(0.009 / 0.3));
+  // After the contact the impulse holds; past the window it is no impact.
+  for (int i = 0; i < 100; ++i) impact.update(false, Eigen::Vector3d::Zero(), dt);
+  CHECK(impact.impulse() == Approx(1.0));
+  CHECK(impact.active());
+  for (int i = 0; i < 200; ++i) impact.update(false, Eigen::Vector3d::Zero(), dt);
+  CHECK_FALSE(impact.active());
+  // A new contact restarts the clock and the impulse; a graze is no impact.
+  impact.update(true, Eigen::Vector3d(5, 0, 0), dt);
+  CHECK(impact.age() == 0.0);
+  CHECK(impact.impulse() == Approx(0.005));
+  CHECK_FALSE(impact.active());
+}
+
+TEST_CASE("impact learning per unit impulse anticipates an impact harder than any it learned from") {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> impulse(0.5, 2.0);
+  StruckServo per_impulse(true, true), as_is(false, true), none(false, false);
+  for (int k = 0; k < 200; ++k) {
+    const double j = impulse(rng);
+    per_impulse.strike(j);
+    as_is.strike(j);
+  }
+  // A 3 N·s impact, outside the range learned from.
+  const double fb_per_impulse = per_impulse.strike(3.0), fb_as_is = as_is.strike(3.0), fb_none = none.strike(3.0);
+  INFO("RMS feedback over the window: per impulse " << fb_per_impulse << ", as is " << fb_as_is << ", none "
+                                                    << fb_none);
+  CHECK(fb_per_impulse < 0.25 * fb_none);
+  // A table that ignores the impulse learns the mean impact and undershoots this one.
+  CHECK(fb_per_impulse < 0.5 * fb_as_is);
+}
+
+TEST_CASE("the controller file's ball-aware FEL settings are read and checked") {
+  std::string text = default_walk_controller_json();
+  const std::string key = "\"min_gravity_ratio\": 2.5";
+  const std::size_t at = text.find(key);
+  REQUIRE(at != std::string::npos);
+  const WalkControllerDef plain = parse_walk_controller(text, "walk.json", default_character());
+  CHECK_FALSE(plain.fel.ball_aware);
+  CHECK(plain.fel.max_heading_error == 0.2);
+  std::string aware = text;
+  aware.replace(at, key.size(), key + ", \"ball_aware\": true, \"impact_window\": 0.25, \"max_heading_error\": 0.1");
+  const WalkControllerDef def = parse_walk_controller(aware, "walk.json", default_character());
+  CHECK(def.fel.ball_aware);
+  CHECK(def.fel.impact_window == 0.25);
+  CHECK(def.fel.max_heading_error == 0.1);
+  for (const char* bad : {"\"impact_window\": 0", "\"impact_window\": 3", "\"max_heading_error\": -0.1",
+                          "\"max_heading_error\": 4"}) {
+    std::string t = text;
+    t.replace(at, key.size(), key + ", " + bad);
+    INFO(bad);
+    const std::string field = std::string(bad).substr(1, std::string(bad).find('"', 1) - 1);
+    try {
+      parse_walk_controller(t, "walk.json", default_character());
+      FAIL("accepted");
+    } catch (const DataError& e) {
+      CHECK(std::string(e.what()).find("/fel/" + field) != std::string::npos);
+    }
+  }
+}
+
+TEST_CASE("ball-aware FEL adds tables for ball steps and impacts") {
+  WalkControllerDef def = default_walk_controller(default_character());
+  def.fel.enabled = true;
+  const int per_state = static_cast<int>(default_character().joints.size()) + 1;  // joints and the root
+  const int states = static_cast<int>(def.states.size());
+  CHECK(WalkController(default_character(), def, 1.0 / 2000.0).fel().channels() == states * per_state);
+  def.fel.ball_aware = true;
+  CHECK(WalkController(default_character(), def, 1.0 / 2000.0).fel().channels() == 2 * states * per_state + per_state);
 }

@@ -39,6 +39,8 @@ class FeedbackErrorLearner {
   void observe(int channel, double phase, const Eigen::Vector3d& tau_fb);
   /// Applies what was gathered in the current bin of every channel (at a state change).
   void flush();
+  /// How many bin updates have been applied since construction.
+  long updates() const { return updates_; }
 
   /// Tables as JSON (schema "soccerbiped.fel/1"), and back. `load_json`
   /// throws DataError naming `source` if the shape does not match.
@@ -57,6 +59,7 @@ class FeedbackErrorLearner {
   std::vector<Eigen::Vector3d> sum_;     // per channel: feedback gathered in the open bin
   std::vector<int> count_;               // per channel
   std::vector<int> open_bin_;            // per channel, -1 when none
+  long updates_ = 0;
 };
 
 }  // namespace soccerbiped

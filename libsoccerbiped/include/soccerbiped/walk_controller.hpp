@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "soccerbiped/ball_impact.hpp"
 #include "soccerbiped/character_model.hpp"
 #include "soccerbiped/character_state.hpp"
 #include "soccerbiped/feedback_error_learning.hpp"
@@ -55,6 +56,9 @@ struct WalkCommand {
   std::optional<Eigen::Vector2d> footstep_C;
   /// Skill changes to the current swing (empty: plain walking).
   std::optional<SwingAdjust> swing;
+  /// This step's swing plays the ball (a tap or a kick): with ball-aware
+  /// learning (FelDef::ball_aware) it learns in tables of its own.
+  bool ball_step = false;
 };
 
 class WalkController {
@@ -132,6 +136,9 @@ class WalkController {
   std::array<std::vector<bool>, 2> stance_leg_;  // by side: joints of that leg
   FeedbackErrorLearner fel_;
   std::vector<bool> fel_may_learn_;     // per joint: stiff enough for its load (FelDef::min_gravity_ratio)
+  int fel_contexts_ = 1;                // 2 with ball-aware learning: plain steps, ball steps
+  int fel_impact_base_ = -1;            // first impact channel (ball-aware), -1 when none
+  BallImpactTracker impact_;            // the last foot–ball contact (ball-aware learning)
   double tracking_error_sq_ = 0.0;
 
   Side stance_ = Side::kLeft;

@@ -107,6 +107,21 @@ struct FelDef {
   /// spine diverged at ratios 1.05–1.47, held at 1.68, and at 2.1 held on both
   /// engines but tracked worse on Bullet (0.31 rad against 0.26). 0 disables.
   double min_gravity_ratio = 2.5;
+  /// Learn only while the pelvis heading is within this of the commanded one
+  /// [rad]. A turn's feedback is the turn's, not the phase's: learned into the
+  /// tables it came back as a yaw torque against the next turn, and the
+  /// dribble (which turns all the time) circled instead of scoring.
+  double max_heading_error = 0.2;
+  /// Ball-aware learning (seed §IV-A: FEL that knows the ball's proximity,
+  /// mass and contact force). Steps whose swing plays the ball
+  /// (WalkCommand::ball_step: a tap or a kick, chosen because the ball is near)
+  /// learn in tables of their own. For impact_window after a foot–ball contact
+  /// begins, the feedback is learned per unit of the contact's impulse
+  /// (∫ contact force dt = ball mass × its change of velocity) over the time
+  /// since it began, and played back scaled by the impulse of the contact at
+  /// hand: a heavier ball or a harder tap gets a proportionally larger torque.
+  bool ball_aware = false;
+  double impact_window = 0.3;  ///< [s]
 };
 
 struct WalkControllerDef {
