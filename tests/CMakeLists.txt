@@ -94,6 +94,10 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
     --controller ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_kick.json)
   sb_cli_test("dribble: NaN goal" ${_d} 2 "--goal: " --goal 20,nan)
   sb_cli_test("dribble: ball inside the biped" ${_d} 2 "is inside the biped" --ball 0,0.2)
+  sb_cli_test("dribble: bad --fel value" ${_d} 2 "--fel: maybe: expected on or off" --fel maybe)
+  sb_cli_test("kick: zero gain scale" ${_k} 2 "--gain-scale: must be > 0" --gain-scale 0)
+  sb_cli_test("dribble: tables without learning" ${_d} 2 "--fel-load: .*feedback error learning is off"
+    --fel off --fel-load ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_walk.json)
   set(_e soccerbiped-eval)
   set(_wp run --family walk-push --trials 2)
   sb_cli_test("eval: unknown family" ${_e} 2 "unknown family 'dribbel' \\(known: walk-push, push-bisect, kick, kick-long, kick-aim, kick-distance, dribble, moving-ball\\)"
