@@ -151,9 +151,8 @@ void WalkController::bind(const CharacterModel& model) {
     // Channels: per context (plain or ball step), state and joint (+ the root);
     // then, ball-aware, one impact channel per joint (+ the root).
     const int per_context = static_cast<int>(def_.states.size() * (nj + 1));
-    fel_contexts_ = def_.fel.ball_aware ? 2 : 1;
-    fel_impact_base_ = def_.fel.ball_aware ? fel_contexts_ * per_context : -1;
-    const int channels = fel_contexts_ * per_context + (def_.fel.ball_aware ? static_cast<int>(nj) + 1 : 0);
+    fel_impact_base_ = 2 * per_context;
+    const int channels = def_.fel.ball_aware ? fel_impact_base_ + static_cast<int>(nj) + 1 : per_context;
     fel_ = FeedbackErrorLearner(channels, def_.fel.bins, def_.fel.rate);
     impact_ = BallImpactTracker(def_.fel.impact_window, kMinImpulse);
   }
@@ -306,7 +305,8 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
   const bool fel_on = def_.fel.enabled;
   const int nj = static_cast<int>(m.joints.size());
   const bool right = stance_ == Side::kRight;
-  const int context = fel_contexts_ > 1 && command.ball_step ? 1 : 0;
+  const bool ball_aware = fel_on && def_.fel.ball_aware;
+  const int context = ball_aware && command.ball_step ? 1 : 0;
   auto role = [&](int j) { return j == nj ? nj : (right ? mirror_joint_[j] : j); };
   auto fel_channel = [&](int j) {
     return (context * static_cast<int>(def_.states.size()) + state_) * (nj + 1) + role(j);
@@ -314,7 +314,7 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
   const bool swing_foot_airborne = state.foot_grf_W[sw].z() < def_.contact_force;
   const bool steady = std::abs(wrap_angle(command.heading - heading)) <= def_.fel.max_heading_error;
   // Ball-aware learning: the impulse of the foot–ball contact under way.
-  if (fel_on && fel_impact_base_ >= 0) {
+  if (ball_aware) {
     Eigen::Vector3d f_ball_W = Eigen::Vector3d::Zero();
     bool touching = false;
     for (const BodyState& b : state.bodies) {
@@ -323,7 +323,7 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
     }
     impact_.update(touching, f_ball_W, dt_);
   }
-  const bool in_impact = fel_on && fel_impact_base_ >= 0 && impact_.active();
+  const bool in_impact = ball_aware && impact_.active();
   const double impulse_Ns = impact_.impulse();
   const double impact_phase = impact_.phase();
   auto apply_fel = [&](int j, Eigen::Vector3d* tau) {

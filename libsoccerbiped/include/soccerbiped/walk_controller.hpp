@@ -136,8 +136,7 @@ class WalkController {
   std::array<std::vector<bool>, 2> stance_leg_;  // by side: joints of that leg
   FeedbackErrorLearner fel_;
   std::vector<bool> fel_may_learn_;     // per joint: stiff enough for its load (FelDef::min_gravity_ratio)
-  int fel_contexts_ = 1;                // 2 with ball-aware learning: plain steps, ball steps
-  int fel_impact_base_ = -1;            // first impact channel (ball-aware), -1 when none
+  int fel_impact_base_ = 0;             // ball-aware: first impact channel, after the plain and ball-step tables
   BallImpactTracker impact_;            // the last foot–ball contact (ball-aware learning)
   double tracking_error_sq_ = 0.0;
 
