@@ -217,7 +217,8 @@ void read_default_pose(const JsonNode& node, CharacterModel* model) {
 }
 
 CharacterModel parse_document(const nlohmann::json& doc, const std::string& source) {
-  const JsonNode root(doc, "", source);
+  detail::ReadLog log;
+  const JsonNode root(doc, "", source, &log);
   root.require_object();
   const std::string schema = root.at("schema").string();
   if (schema != kSchema)
@@ -246,6 +247,7 @@ CharacterModel parse_document(const nlohmann::json& doc, const std::string& sour
   }
   order_as_tree(joints, &model);
   read_default_pose(root.at("default_pose"), &model);
+  log.reject_unread(doc, source);
   return model;
 }
 

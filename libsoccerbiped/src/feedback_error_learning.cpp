@@ -70,7 +70,8 @@ std::string FeedbackErrorLearner::to_json() const {
 
 void FeedbackErrorLearner::load_json(const std::string& text, const std::string& source) {
   const nlohmann::json doc = detail::parse_json_text(text, source);
-  const detail::JsonNode root(doc, "", source);
+  detail::ReadLog log;
+  const detail::JsonNode root(doc, "", source, &log);
   if (root.at("schema").string() != "soccerbiped.fel/1") root.at("schema").fail("expected 'soccerbiped.fel/1'");
   const int channels = root.at("channels").integer();
   const int bins = root.at("bins").integer();
@@ -80,6 +81,9 @@ void FeedbackErrorLearner::load_json(const std::string& text, const std::string&
   const detail::JsonNode table = root.at("table");
   table.array_size(static_cast<long>(table_.size()));
   for (std::size_t i = 0; i < table_.size(); ++i) table_[i] = table.at(i).vec3();
+  // The learning rate is the controller's; the saved one is a record.
+  if (root.has("rate")) root.at("rate").non_negative();
+  log.reject_unread(doc, source);
   for (int c = 0; c < channels_; ++c) {
     sum_[c].setZero();
     count_[c] = 0;

@@ -38,6 +38,23 @@ std::string escape_token(const std::string& key) {
 
 }  // namespace
 
+void ReadLog::reject_unread(const nlohmann::json& doc, const std::string& source) const { check(doc, "", source); }
+
+void ReadLog::check(const nlohmann::json& value, const std::string& path, const std::string& source) const {
+  if (value.is_object()) {
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      const std::string child = path + "/" + escape_token(it.key());
+      // Documentation: free text, as in the eval's ranges file.
+      if (it.key() == "description" || it.key().rfind('_', 0) == 0) continue;
+      if (!read_.count({&value, it.key()}))
+        throw DataError(source, child, fmt::format("unknown field '{}' (misspelt, or not part of this format)", it.key()));
+      check(*it, child, source);
+    }
+  } else if (value.is_array()) {
+    for (std::size_t i = 0; i < value.size(); ++i) check(value[i], path + "/" + std::to_string(i), source);
+  }
+}
+
 void JsonNode::fail(const std::string& reason) const {
   throw DataError(*source_, path_.empty() ? "/" : path_, reason);
 }
@@ -54,13 +71,14 @@ JsonNode JsonNode::at(const char* key) const {
   require_object();
   auto it = value_->find(key);
   if (it == value_->end()) fail(fmt::format("missing field '{}'", key));
-  return JsonNode(*it, path_ + "/" + escape_token(key), *source_);
+  if (log_) log_->mark(value_, key);
+  return JsonNode(*it, path_ + "/" + escape_token(key), *source_, log_);
 }
 
 JsonNode JsonNode::at(std::size_t index) const {
   array_size();
   if (index >= value_->size()) fail(fmt::format("index {} out of range", index));
-  return JsonNode((*value_)[index], path_ + "/" + std::to_string(index), *source_);
+  return JsonNode((*value_)[index], path_ + "/" + std::to_string(index), *source_, log_);
 }
 
 std::size_t JsonNode::array_size(long expected) const {

@@ -2,17 +2,35 @@
 // Private: a read-only view of a JSON value that knows its JSON-pointer path,
 // so every validation error can name file, path and reason.
 
+#include <set>
 #include <string>
+#include <utility>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 namespace soccerbiped::detail {
 
+/// The object members a loader read. A member it never read is a typo or a
+/// field of another format: reject_unread() names it instead of ignoring it.
+class ReadLog {
+ public:
+  void mark(const nlohmann::json* object, const std::string& key) { read_.emplace(object, key); }
+  /// Fails with DataError at the first member (depth first, in document
+  /// order) of `doc` that was never read, except comments: "description"
+  /// and any member whose name starts with '_'.
+  void reject_unread(const nlohmann::json& doc, const std::string& source) const;
+
+ private:
+  void check(const nlohmann::json& value, const std::string& path, const std::string& source) const;
+  std::set<std::pair<const nlohmann::json*, std::string>> read_;
+};
+
 class JsonNode {
  public:
-  JsonNode(const nlohmann::json& value, std::string path, const std::string& source)
-      : value_(&value), path_(std::move(path)), source_(&source) {}
+  /// `log`, if given, records every member read through at(key), also by the nodes derived from this one.
+  JsonNode(const nlohmann::json& value, std::string path, const std::string& source, ReadLog* log = nullptr)
+      : value_(&value), path_(std::move(path)), source_(&source), log_(log) {}
 
   [[noreturn]] void fail(const std::string& reason) const;
 
@@ -40,6 +58,7 @@ class JsonNode {
   const nlohmann::json* value_;
   std::string path_;
   const std::string* source_;
+  ReadLog* log_;
 };
 
 /// Parses text; malformed JSON fails with the parser's position.

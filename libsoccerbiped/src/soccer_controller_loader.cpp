@@ -167,7 +167,8 @@ void read_kick(const JsonNode& n, KickDef* k) {
 
 SoccerControllerDef parse_soccer_controller(const std::string& json_text, const std::string& source) {
   const nlohmann::json doc = detail::parse_json_text(json_text, source);
-  const JsonNode root(doc, "", source);
+  detail::ReadLog log;
+  const JsonNode root(doc, "", source, &log);
   root.require_object();
   const std::string schema = root.at("schema").string();
   if (schema != "soccerbiped.soccer/1")
@@ -178,6 +179,7 @@ SoccerControllerDef parse_soccer_controller(const std::string& json_text, const 
   if (root.has("approach")) read_approach(root.at("approach"), &def.approach);
   if (root.has("dribble")) read_dribble(root.at("dribble"), &def.dribble);
   if (root.has("kick")) read_kick(root.at("kick"), &def.kick);
+  log.reject_unread(doc, source);
   return def;
 }
 

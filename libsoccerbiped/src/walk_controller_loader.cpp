@@ -98,7 +98,8 @@ Side read_side(const JsonNode& node) {
 
 WalkControllerDef parse_document(const nlohmann::json& doc, const std::string& source,
                                  const CharacterModel& model) {
-  const JsonNode root(doc, "", source);
+  detail::ReadLog log;
+  const JsonNode root(doc, "", source, &log);
   root.require_object();
   const std::string schema = root.at("schema").string();
   if (schema != kSchema)
@@ -241,6 +242,7 @@ WalkControllerDef parse_document(const nlohmann::json& doc, const std::string& s
     }
     if (start.has("stance")) def.start_stance = read_side(start.at("stance"));
   }
+  log.reject_unread(doc, source);
   return def;
 }
 

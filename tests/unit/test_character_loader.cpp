@@ -124,6 +124,20 @@ TEST_CASE("bad character data names file, path and reason") {
       CHECK(e.source() == "biped90.json");
     }
   }
+  SECTION("a misspelt field is named, not ignored") {
+    auto doc = biped_doc();
+    doc["bodies"][3]["mas"] = 2.0;
+    CHECK_THAT(error_for(doc), StartsWith("biped90.json: /bodies/3/mas: unknown field 'mas'"));
+    doc = biped_doc();
+    doc["default_pose"]["colour"] = "red";
+    CHECK_THAT(error_for(doc), StartsWith("biped90.json: /default_pose/colour: unknown field"));
+  }
+  SECTION("a description or an _-prefixed comment is free text anywhere") {
+    auto doc = biped_doc();
+    doc["bodies"][0]["description"] = "the pelvis";
+    doc["joints"][2]["_comment"] = {{"why", "measured"}};
+    CHECK_NOTHROW(parse_character(doc.dump(), "biped90.json"));
+  }
   SECTION("wrong array length") {
     auto doc = biped_doc();
     doc["bodies"][1]["inertia"] = {0.1, 0.2};

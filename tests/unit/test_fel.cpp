@@ -147,6 +147,9 @@ TEST_CASE("FEL tables save and load, and shapes are checked") {
   CHECK(b.feedforward(2, 0.5).isApprox(Eigen::Vector3d(0.1, 0.2, 0.3)));
   FeedbackErrorLearner c(3, 40, 0.1);
   CHECK_THROWS_WITH(c.load_json(a.to_json(), "fel.json"), Catch::Matchers::Contains("3 channels × 50 bins"));
+  std::string extra = a.to_json();
+  extra.insert(1, "\"phase_bins\": 50, ");
+  CHECK_THROWS_WITH(b.load_json(extra, "fel.json"), Catch::Matchers::StartsWith("fel.json: /phase_bins: unknown field"));
   CHECK_THROWS_AS(FeedbackErrorLearner(1, 10, 0.1), DataError);
   CHECK_THROWS_AS(FeedbackErrorLearner(1, 2000, 0.1), DataError);
 }
@@ -165,6 +168,20 @@ TEST_CASE("the controller file's FEL stiffness margin is read and checked") {
     FAIL("a negative margin was accepted");
   } catch (const DataError& e) {
     CHECK(std::string(e.what()).find("/fel/min_gravity_ratio") != std::string::npos);
+  }
+}
+
+TEST_CASE("a walk controller file with a misspelt field is rejected at that field") {
+  std::string text = default_walk_controller_json();
+  const std::string key = "\"min_gravity_ratio\"";
+  const std::size_t at = text.find(key);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, key.size(), "\"min_gravity_ration\"");
+  try {
+    parse_walk_controller(text, "walk.json", default_character());
+    FAIL("a misspelt field was accepted");
+  } catch (const DataError& e) {
+    CHECK_THAT(std::string(e.what()), Catch::Matchers::StartsWith("walk.json: /fel/min_gravity_ration: unknown field"));
   }
 }
 

@@ -294,6 +294,10 @@ TEST_CASE("skill files: the built-in ones load; bad values name file, path and r
   CHECK_THAT(error_of(R"({"schema": "soccerbiped.soccer/1", "kick": {"aim_lead": -0.1}})"),
              Contains("kick.json: /kick/aim_lead: "));
   CHECK(kick.kick.aim_lead > 0.0);
+  CHECK_THAT(error_of(R"({"schema": "soccerbiped.soccer/1", "dribble": {"tap_strenght": 0.3}})"),
+             Catch::Matchers::StartsWith("kick.json: /dribble/tap_strenght: unknown field 'tap_strenght'"));
+  CHECK_THAT(error_of(R"({"schema": "soccerbiped.soccer/1", "pass": {}})"),
+             Catch::Matchers::StartsWith("kick.json: /pass: unknown field 'pass'"));
   CHECK(kick.kick.inward_launch_bias > 0.0);
   CHECK_THAT(error_of(R"({"schema": "soccerbiped.soccer/1", "kick": {"distance_speed_gain": -1.5}})"),
              Contains("kick.json: /kick/distance_speed_gain: "));
