@@ -92,6 +92,9 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
   sb_cli_test("kick: ball with three numbers" ${_k} 2 "--ball: 1,2,3: expected X,Y or X,Y,VX,VY, got 3 numbers" --ball 1,2,3)
   sb_cli_test("kick: invalid skill file" ${_k} 2 "bad_kick.json: /kick/window: lower 0.5 >= upper 0.1"
     --controller ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_kick.json)
+  sb_cli_test("dribble: misspelt field in the skill file" ${_d} 2
+    "misspelt_dribble.json: /dribble/tap_strenght: unknown field 'tap_strenght'"
+    --controller ${CMAKE_CURRENT_SOURCE_DIR}/cli/misspelt_dribble.json)
   sb_cli_test("dribble: NaN goal" ${_d} 2 "--goal: " --goal 20,nan)
   sb_cli_test("dribble: ball inside the biped" ${_d} 2 "is inside the biped" --ball 0,0.2)
   sb_cli_test("dribble: bad --fel value" ${_d} 2 "--fel: maybe: expected on or off" --fel maybe)
