@@ -41,6 +41,8 @@ void apply_common_options(const CommonOptions& o, WalkScenario* s) {
   s->duration = require_positive(o.duration, "--duration");
   s->dt = require_positive(o.dt, "--dt");
   if (s->dt > 0.01) throw DataError("--dt", "", fmt::format("{} s is too coarse for this character; use <= 0.01", s->dt));
+  // Finer steps change nothing measurable and make a run take days.
+  if (s->dt < 1e-5) throw DataError("--dt", "", fmt::format("{} s is finer than any use needs; use >= 1e-05", s->dt));
   s->seed = o.seed;
   for (const std::string& p : o.pushes) {
     const std::vector<double> v = parse_number_list(p, 5, "--push");

@@ -18,6 +18,8 @@ constexpr double kTouchGap = 0.05;       // contacts closer than this are one to
 constexpr double kRestSpeed = 0.05;      // a ball slower than this is at rest [m/s]
 constexpr double kBallClearance = 0.35;  // a ball released nearer the biped's centre is inside it [m]
 
+constexpr double kMaxFieldRadius = 1000.0;  // [m]
+
 void validate(const WalkScenario& s) {
   if (!(s.dt > 0) || !std::isfinite(s.dt)) throw DataError("scenario", "dt", fmt::format("must be > 0, got {}", s.dt));
   if (!(s.duration > 0) || !std::isfinite(s.duration))
@@ -36,6 +38,18 @@ void validate(const WalkScenario& s) {
     throw DataError("scenario", "gain_scale", fmt::format("must be > 0, got {}", s.gain_scale));
   if (s.ball && (!s.ball->p_W.allFinite() || !s.ball->v_W.allFinite()))
     throw DataError("--ball", "", "coordinates must be finite numbers");
+  // Far beyond any field, positions lose the precision contact needs, and a
+  // goal 20 m from a ball at 1e308 m would sit on the ball.
+  const auto on_field = [](const Eigen::Vector2d& p_W) { return p_W.norm() <= kMaxFieldRadius; };
+  if (s.ball && !on_field(s.ball->p_W))
+    throw DataError("--ball", "", fmt::format("({:.3g}, {:.3g}) m is off any field (at most {} m from the origin)",
+                                              s.ball->p_W.x(), s.ball->p_W.y(), kMaxFieldRadius));
+  if (s.goal && s.goal->center_W.allFinite() && !on_field(s.goal->center_W))
+    throw DataError("--goal", "", fmt::format("({:.3g}, {:.3g}) m is off any field (at most {} m from the origin)",
+                                              s.goal->center_W.x(), s.goal->center_W.y(), kMaxFieldRadius));
+  if (s.kick_target_W && s.kick_target_W->allFinite() && !on_field(*s.kick_target_W))
+    throw DataError("--target", "", fmt::format("({:.3g}, {:.3g}) m is off any field (at most {} m from the origin)",
+                                                s.kick_target_W->x(), s.kick_target_W->y(), kMaxFieldRadius));
   if (s.ball && s.ball->v_W.norm() > 30.0)
     throw DataError("--ball", "", fmt::format("speed {:.3g} m/s is not a ball on a field (at most 30)", s.ball->v_W.norm()));
   if (s.kick_target_W && !s.kick_target_W->allFinite()) throw DataError("--target", "", "must be finite");
