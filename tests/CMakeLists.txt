@@ -78,6 +78,10 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
   sb_cli_test("walk: unwritable report" ${_w} 2 "--report: /no/such/dir/r.json: cannot open file for writing"
     --report /no/such/dir/r.json --duration 0.1)
   sb_cli_test("walk: malformed sideways command" ${_w} 2 "--sideways-at: 3: expected 2 comma-separated numbers" --sideways-at 3)
+  sb_cli_test("walk: sideways faster than a walk" ${_w} 2 "--sideways-at: 2,5: speed must be in \\[-1, 1\\] m/s" --sideways-at 2,5)
+  sb_cli_test("walk: speed change to a run" ${_w} 2 "--speed-at: 5,9: speed must be in \\[0, 3\\] m/s" --speed-at 5,9)
+  sb_cli_test("walk: turn before the start" ${_w} 2 "--turn: -5,1: time must be >= 0" --turn -5,1)
+  sb_cli_test("walk: footsteps before the start" ${_w} 2 "--footsteps-from: must be >= 0, got -3" --footsteps-from -3)
   sb_cli_test("walk: a footstep no leg can take" ${_w} 2 "--footstep: 2,0.2: X must be in \\[-0.3, 0.8\\]" --footstep 2,0.2)
   sb_cli_test("walk: unwritable svg" ${_w} 2 "--svg: /no/such/dir/p.svg: cannot open file for writing"
     --svg /no/such/dir/p.svg --duration 0.1)

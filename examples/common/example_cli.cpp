@@ -103,9 +103,14 @@ void add_walk_options(CLI::App& app, WalkOptions& o) {
 void apply_walk_options(const CLI::App& app, const WalkOptions& o, WalkScenario* s) {
   if (app.count("--speed")) s->speed = require_finite(o.speed, "--speed");
   s->command.heading = require_finite(o.heading, "--heading");
+  // Every "from time T" event starts at T >= 0 (the run starts at 0).
+  const auto event_time = [](double time, const std::string& text, const char* option) {
+    if (time < 0) throw DataError(option, text, "time must be >= 0");
+    return time;
+  };
   for (const std::string& t : o.turns) {
     const auto v = parse_number_list(t, 2, "--turn");
-    s->headings.push_back({v[0], v[1]});
+    s->headings.push_back({event_time(v[0], t, "--turn"), v[1]});
   }
   for (const std::string& t : o.footsteps) {
     const auto v = parse_number_list(t, 2, "--footstep");
@@ -114,13 +119,19 @@ void apply_walk_options(const CLI::App& app, const WalkOptions& o, WalkScenario*
     s->footstep_plan.emplace_back(v[0], v[1]);
   }
   s->footstep_plan_start = require_finite(o.footsteps_from, "--footsteps-from");
+  if (s->footstep_plan_start < 0)
+    throw DataError("--footsteps-from", "", fmt::format("must be >= 0, got {}", s->footstep_plan_start));
   for (const std::string& t : o.laterals) {
     const auto v = parse_number_list(t, 2, "--sideways-at");
-    s->lateral_speeds.push_back({v[0], v[1]});
+    if (std::abs(v[1]) > kMaxLateralSpeed)
+      throw DataError("--sideways-at", t, fmt::format("speed must be in [-{0}, {0}] m/s", kMaxLateralSpeed));
+    s->lateral_speeds.push_back({event_time(v[0], t, "--sideways-at"), v[1]});
   }
   for (const std::string& t : o.speeds) {
     const auto v = parse_number_list(t, 2, "--speed-at");
-    s->speeds.push_back({v[0], v[1]});
+    if (!(v[1] >= 0 && v[1] <= kMaxWalkSpeed))
+      throw DataError("--speed-at", t, fmt::format("speed must be in [0, {}] m/s", kMaxWalkSpeed));
+    s->speeds.push_back({event_time(v[0], t, "--speed-at"), v[1]});
   }
 }
 

@@ -31,8 +31,29 @@ void validate(const WalkScenario& s) {
       throw DataError("scenario", fmt::format("pushes/{}", i),
                       "start must be >= 0, duration > 0 and the force finite");
   }
-  if (s.speed && (!std::isfinite(*s.speed) || *s.speed < 0 || *s.speed > 3))
-    throw DataError("scenario", "speed", fmt::format("must be in [0, 3] m/s, got {}", *s.speed));
+  if (s.speed && (!std::isfinite(*s.speed) || *s.speed < 0 || *s.speed > kMaxWalkSpeed))
+    throw DataError("scenario", "speed", fmt::format("must be in [0, {}] m/s, got {}", kMaxWalkSpeed, *s.speed));
+  const auto event_time = [](double time, const std::string& path) {
+    if (!std::isfinite(time) || time < 0) throw DataError("scenario", path, fmt::format("time must be >= 0, got {}", time));
+  };
+  for (std::size_t i = 0; i < s.headings.size(); ++i) {
+    event_time(s.headings[i].time, fmt::format("headings/{}", i));
+    if (!std::isfinite(s.headings[i].heading))
+      throw DataError("scenario", fmt::format("headings/{}", i), "heading must be finite");
+  }
+  for (std::size_t i = 0; i < s.speeds.size(); ++i) {
+    event_time(s.speeds[i].time, fmt::format("speeds/{}", i));
+    const double v = s.speeds[i].speed;
+    if (!(v >= 0 && v <= kMaxWalkSpeed))
+      throw DataError("scenario", fmt::format("speeds/{}", i), fmt::format("must be in [0, {}] m/s, got {}", kMaxWalkSpeed, v));
+  }
+  for (std::size_t i = 0; i < s.lateral_speeds.size(); ++i) {
+    event_time(s.lateral_speeds[i].time, fmt::format("lateral_speeds/{}", i));
+    const double v = s.lateral_speeds[i].lateral_speed;
+    if (!(std::abs(v) <= kMaxLateralSpeed))
+      throw DataError("scenario", fmt::format("lateral_speeds/{}", i),
+                      fmt::format("must be in [-{0}, {0}] m/s, got {1}", kMaxLateralSpeed, v));
+  }
   if (!std::isfinite(s.command.heading)) throw DataError("scenario", "heading", "must be finite");
   if (!(s.gain_scale > 0) || !std::isfinite(s.gain_scale))
     throw DataError("scenario", "gain_scale", fmt::format("must be > 0, got {}", s.gain_scale));

@@ -1,9 +1,13 @@
-// The backend registry, with a stand-in factory (no engine).
+// The backend registry, with a stand-in factory (no engine), and the scenario
+// checks that run before a backend is asked for a world.
+
+#include <cmath>
 
 #include <catch2/catch.hpp>
 
 #include "soccerbiped/backend_registry.hpp"
 #include "soccerbiped/data_error.hpp"
+#include "soccerbiped/scenario_run.hpp"
 
 using namespace soccerbiped;
 using Catch::Matchers::Equals;
@@ -38,4 +42,37 @@ TEST_CASE("world config validation names the field") {
   c = WorldConfig{};
   c.solver_iterations = 0;
   CHECK_THROWS_AS(c.validate(), DataError);
+}
+
+TEST_CASE("a scenario's commands are checked before any engine is asked for a world") {
+  BackendRegistry none;  // validation must fail first, naming the field
+  WalkScenario s;
+  s.backend = "ode";
+  const auto error_of = [&](const WalkScenario& bad) {
+    try {
+      ScenarioRun run(bad, none);
+    } catch (const DataError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(error_of(s), Catch::Matchers::StartsWith("backend: ode: unknown backend"));  // valid: reaches the registry
+  WalkScenario late = s;
+  late.speeds = {{4.0, 1.0}, {-1.0, 1.0}};
+  CHECK_THAT(error_of(late), Equals("scenario: speeds/1: time must be >= 0, got -1"));
+  WalkScenario fast = s;
+  fast.speeds = {{4.0, 3.5}};
+  CHECK_THAT(error_of(fast), Equals("scenario: speeds/0: must be in [0, 3] m/s, got 3.5"));
+  WalkScenario sideways = s;
+  sideways.lateral_speeds = {{2.0, -1.5}};
+  CHECK_THAT(error_of(sideways), Equals("scenario: lateral_speeds/0: must be in [-1, 1] m/s, got -1.5"));
+  WalkScenario turn = s;
+  turn.headings = {{2.0, std::nan("")}};
+  CHECK_THAT(error_of(turn), Equals("scenario: headings/0: heading must be finite"));
+  WalkScenario far = s;
+  far.skill = ScenarioSkill::kDribble;
+  far.ball = BallRelease{};
+  far.ball->p_W = Eigen::Vector2d(2000.0, 0.0);
+  far.goal = GoalDef{};
+  CHECK_THAT(error_of(far), Catch::Matchers::StartsWith("--ball: (2e+03, 0) m is off any field"));
 }

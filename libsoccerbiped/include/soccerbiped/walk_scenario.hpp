@@ -32,6 +32,12 @@ struct Push {
 };
 
 /// From `time` [s] on, walk with this heading [rad] / speed [m/s].
+/// The commands a scenario accepts: forward speed in [0, kMaxWalkSpeed] and
+/// sideways speed within ±kMaxLateralSpeed [m/s]. Beyond them no walk
+/// controller of this character keeps its feet; the run would only fall.
+constexpr double kMaxWalkSpeed = 3.0;
+constexpr double kMaxLateralSpeed = 1.0;
+
 struct HeadingEvent { double time = 0.0; double heading = 0.0; };
 struct SpeedEvent { double time = 0.0; double speed = 0.0; };
 struct LateralEvent { double time = 0.0; double lateral_speed = 0.0; };
