@@ -297,6 +297,19 @@ void ScenarioRun::step() {
         }
       }
     }
+    // A dribble's taps: contact and launch.
+    if (task_ && task_->skill() == SoccerSkill::kDribble && !task_->kicks().empty()) {
+      const KickRecord& k = task_->kicks().back();
+      if (task_->kicks().size() > taps_recorded_ && k.contact_time) {
+        taps_recorded_ = task_->kicks().size();
+        r_.tap_launches.push_back({*k.contact_time, k.com_speed, k.strength, 0.0, 0.0});
+      }
+      TapReport* last = r_.tap_launches.empty() ? nullptr : &r_.tap_launches.back();
+      if (last && now <= last->time + 0.1 && speed > last->ball_speed) {
+        last->ball_speed = speed;
+        last->launch_direction = std::atan2(ball.v_WBl.y(), ball.v_WBl.x());
+      }
+    }
     // The kick: contact, launch, rest.
     if (task_ && task_->skill() == SoccerSkill::kKick && !task_->kicks().empty()) {
       const KickRecord& k = task_->kicks().back();

@@ -107,7 +107,14 @@ std::string report_to_json(const ScenarioReport& r) {
   } else {
     j["kick"] = nullptr;
   }
-  j["task"] = {{"re_approaches", r.re_approaches}, {"taps", r.taps}};
+  nlohmann::json launches = nlohmann::json::array();
+  for (const TapReport& t : r.tap_launches)
+    launches.push_back({{"time", t.time},
+                        {"com_speed", t.com_speed},
+                        {"strength", t.strength},
+                        {"ball_speed", t.ball_speed},
+                        {"launch_direction", t.launch_direction}});
+  j["task"] = {{"re_approaches", r.re_approaches}, {"taps", r.taps}, {"tap_launches", std::move(launches)}};
   j["warnings"] = r.warnings;
   return j.dump(2);
 }

@@ -191,6 +191,21 @@ TEST_CASE("the default dribble: ball 1.5 m ahead, goal 20 m beyond it", "[scenar
   REQUIRE(r.ball->first_touch_time);
   CHECK(r.ball->max_distance_from_com < 3.0);
   CHECK(r.success);
+  // Every tap is logged with its launch: after the first touch, in order,
+  // each sending the ball off faster than it rolled, never faster than the
+  // ball ever went, and forward (within 60 degrees of the goal line, +x).
+  REQUIRE(r.tap_launches.size() >= 3);
+  CHECK(static_cast<int>(r.tap_launches.size()) <= r.taps);
+  CHECK(r.tap_launches.front().time >= *r.ball->first_touch_time - 1e-9);
+  for (std::size_t i = 0; i < r.tap_launches.size(); ++i) {
+    const TapReport& t = r.tap_launches[i];
+    INFO("tap " << i << " at " << t.time << " s");
+    if (i > 0) CHECK(t.time > r.tap_launches[i - 1].time);
+    CHECK(t.ball_speed > 0.5);
+    CHECK(t.ball_speed <= r.ball->max_speed + 1e-9);
+    CHECK(std::abs(t.launch_direction) < 1.05);
+    CHECK(t.strength == Approx(default_dribble_controller().dribble.tap_strength));
+  }
 
   // With a finishing shot from 8 m the last touch is a kick: the ball is
   // struck harder than any tap and the goal comes sooner.

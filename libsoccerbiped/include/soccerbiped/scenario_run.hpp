@@ -83,6 +83,7 @@ class ScenarioRun {
   bool ball_touching_ = false;
   std::optional<double> kick_contact_time_;
   std::size_t kicks_recorded_ = 0;
+  std::size_t taps_recorded_ = 0;
   std::optional<double> ball_rest_time_;
   std::vector<Push> live_pushes_;
   std::chrono::steady_clock::time_point wall_start_;

@@ -123,6 +123,15 @@ struct BallReport {
   double distance_travelled = 0.0;  ///< start to end, horizontal [m]
 };
 
+/// One dribble tap, struck as a gentle kick (DribbleDef::kick_taps), as it happened.
+struct TapReport {
+  double time = 0.0;              ///< first foot–ball contact [s]
+  double com_speed = 0.0;         ///< walker's COM speed along the line as the tap step began [m/s]
+  double strength = 0.0;          ///< the swing's strength
+  double ball_speed = 0.0;        ///< largest ball speed within 0.1 s after contact [m/s]
+  double launch_direction = 0.0;  ///< ball velocity heading at that speed [rad], W
+};
+
 struct GoalReport {
   bool scored = false;
   std::optional<double> time;
@@ -179,6 +188,7 @@ struct ScenarioReport {
   std::optional<GoalDef> goal_def;       ///< the goal as placed (for plots)
   std::optional<Eigen::Vector2d> goal_normal_W;
   int re_approaches = 0, taps = 0;
+  std::vector<TapReport> tap_launches;  ///< dribble: every tap that touched the ball, in order
 
   /// Mean horizontal speed of the COM along `heading` over [t0, t1] [m/s].
   double mean_speed_along(double heading, double t0, double t1) const;
