@@ -80,6 +80,8 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
   sb_cli_test("walk: malformed sideways command" ${_w} 2 "--sideways-at: 3: expected 2 comma-separated numbers" --sideways-at 3)
   sb_cli_test("walk: sideways faster than a walk" ${_w} 2 "--sideways-at: 2,5: speed must be in \\[-1, 1\\] m/s" --sideways-at 2,5)
   sb_cli_test("walk: speed change to a run" ${_w} 2 "--speed-at: 5,9: speed must be in \\[0, 3\\] m/s" --speed-at 5,9)
+  sb_cli_test("walk: a push that blows the physics up" ${_w} 2 "simulation: t = 1.0005 s: the physics blew up: pelvis moves at"
+    --push 1,1e15,0,0,0.2 --duration 2)
   sb_cli_test("walk: turn before the start" ${_w} 2 "--turn: -5,1: time must be >= 0" --turn -5,1)
   sb_cli_test("walk: footsteps before the start" ${_w} 2 "--footsteps-from: must be >= 0, got -3" --footsteps-from -3)
   sb_cli_test("walk: a footstep no leg can take" ${_w} 2 "--footstep: 2,0.2: X must be in \\[-0.3, 0.8\\]" --footstep 2,0.2)

@@ -1,6 +1,8 @@
 #include "soccerbiped/scenario_run.hpp"
 
 #include <cmath>
+#include <optional>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -19,6 +21,32 @@ constexpr double kRestSpeed = 0.05;      // a ball slower than this is at rest [
 constexpr double kBallClearance = 0.35;  // a ball released nearer the biped's centre is inside it [m]
 
 constexpr double kMaxFieldRadius = 1000.0;  // [m]
+// No body of a walking (or falling, or kicking) character comes near these;
+// past them the engine has blown up and its state is noise.
+constexpr double kMaxBodySpeed = 50.0;            // [m/s]
+constexpr double kMaxBodyAngularSpeed = 1000.0;   // [rad/s]
+constexpr double kMaxBallSpeed = 100.0;           // [m/s]
+
+// Why the state is not a simulation any more, if it is not.
+std::optional<std::string> blow_up(const CharacterModel& model, const CharacterState& s, const BallState* ball) {
+  for (std::size_t i = 0; i < s.bodies.size(); ++i) {
+    const BodyState& b = s.bodies[i];
+    const std::string& name = model.bodies[i].name;
+    if (!b.p_WB.allFinite() || !b.v_WB.allFinite() || !b.w_WB.allFinite() || !b.q_WB.coeffs().allFinite())
+      return fmt::format("{} has a non-finite state", name);
+    if (b.v_WB.norm() > kMaxBodySpeed)
+      return fmt::format("{} moves at {:.3g} m/s (a character body stays below {} m/s)", name, b.v_WB.norm(),
+                         kMaxBodySpeed);
+    if (b.w_WB.norm() > kMaxBodyAngularSpeed)
+      return fmt::format("{} spins at {:.3g} rad/s (a character body stays below {} rad/s)", name, b.w_WB.norm(),
+                         kMaxBodyAngularSpeed);
+  }
+  if (ball && (!ball->p_WBl.allFinite() || !ball->v_WBl.allFinite()))
+    return std::string("the ball has a non-finite state");
+  if (ball && ball->v_WBl.norm() > kMaxBallSpeed)
+    return fmt::format("the ball moves at {:.3g} m/s (at most {} m/s)", ball->v_WBl.norm(), kMaxBallSpeed);
+  return std::nullopt;
+}
 
 void validate(const WalkScenario& s) {
   if (!(s.dt > 0) || !std::isfinite(s.dt)) throw DataError("scenario", "dt", fmt::format("must be > 0, got {}", s.dt));
@@ -373,6 +401,10 @@ void ScenarioRun::step() {
     trace_ << "\n";
   }
 
+  // A blown-up engine state is not an outcome: say so instead of reporting a fall.
+  if (const auto why = blow_up(model_, state_, ball_ ? &ball : nullptr))
+    throw DataError("simulation", fmt::format("t = {:.4f} s", now),
+                    fmt::format("the physics blew up: {}; a push, gain or time step far out of range?", *why));
   const FallCheck fall = check_fall(model_, state_);
   if (fall.fell && !r_.fell) {
     r_.fell = true;

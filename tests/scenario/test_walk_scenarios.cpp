@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include "soccerbiped/character_loader.hpp"
+#include "soccerbiped/data_error.hpp"
 #include "soccerbiped/heading.hpp"
 #include "soccerbiped/scenario_run.hpp"
 #include "soccerbiped/walk_controller_loader.hpp"
@@ -183,6 +184,25 @@ TEST_CASE("pushes of 350 N at 45 degrees: no fall within 5 s", "[scenario]") {
 TEST_CASE("pushes of 300 N forward, backward, left and right: no fall within 5 s", "[scenario]") {
   const std::string backend = GENERATE(from_range(backend_names()));
   for (const double deg : {0.0, 180.0, 90.0, -90.0}) check_push_survival(backend, 300.0, deg * M_PI / 180.0);
+}
+
+TEST_CASE("a push that blows the engine up is an error naming the body and time, not a fall", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  WalkScenario s = walk(backend, 2.0);
+  s.pushes = {{1.0, 0.2, Eigen::Vector3d(1e15, 0, 0)}};
+  try {
+    run_walk_scenario(s, backends());
+    FAIL("a 1e15 N push ran to an outcome");
+  } catch (const DataError& e) {
+    CHECK(e.source() == "simulation");
+    CHECK_THAT(e.path(), Catch::Matchers::StartsWith("t = 1.0"));
+    CHECK_THAT(e.reason(), Catch::Matchers::StartsWith("the physics blew up: "));
+  }
+  // A hard but physical push is still a fall.
+  s.pushes = {{1.0, 0.2, Eigen::Vector3d(3000, 0, 0)}};
+  const ScenarioReport r = run_walk_scenario(s, backends());
+  CHECK(r.fell);
 }
 
 TEST_CASE("a walk run is deterministic", "[scenario]") {
