@@ -21,30 +21,14 @@ constexpr double kRestSpeed = 0.05;      // a ball slower than this is at rest [
 constexpr double kBallClearance = 0.35;  // a ball released nearer the biped's centre is inside it [m]
 
 constexpr double kMaxFieldRadius = 1000.0;  // [m]
-// No body of a walking (or falling, or kicking) character comes near these;
-// past them the engine has blown up and its state is noise.
-constexpr double kMaxBodySpeed = 50.0;            // [m/s]
-constexpr double kMaxBodyAngularSpeed = 1000.0;   // [rad/s]
-constexpr double kMaxBallSpeed = 100.0;           // [m/s]
+constexpr double kMaxBallSpeed = 100.0;  // past this a ball has blown up [m/s]
 
-// Why the state is not a simulation any more, if it is not.
-std::optional<std::string> blow_up(const CharacterModel& model, const CharacterState& s, const BallState* ball) {
-  for (std::size_t i = 0; i < s.bodies.size(); ++i) {
-    const BodyState& b = s.bodies[i];
-    const std::string& name = model.bodies[i].name;
-    if (!b.p_WB.allFinite() || !b.v_WB.allFinite() || !b.w_WB.allFinite() || !b.q_WB.coeffs().allFinite())
-      return fmt::format("{} has a non-finite state", name);
-    if (b.v_WB.norm() > kMaxBodySpeed)
-      return fmt::format("{} moves at {:.3g} m/s (a character body stays below {} m/s)", name, b.v_WB.norm(),
-                         kMaxBodySpeed);
-    if (b.w_WB.norm() > kMaxBodyAngularSpeed)
-      return fmt::format("{} spins at {:.3g} rad/s (a character body stays below {} rad/s)", name, b.w_WB.norm(),
-                         kMaxBodyAngularSpeed);
-  }
-  if (ball && (!ball->p_WBl.allFinite() || !ball->v_WBl.allFinite()))
-    return std::string("the ball has a non-finite state");
-  if (ball && ball->v_WBl.norm() > kMaxBallSpeed)
-    return fmt::format("the ball moves at {:.3g} m/s (at most {} m/s)", ball->v_WBl.norm(), kMaxBallSpeed);
+// Why the ball is not in a simulation any more, if it is not (the character's
+// bodies are checked by check_fall).
+std::optional<std::string> ball_blow_up(const BallState& ball) {
+  if (!ball.p_WBl.allFinite() || !ball.v_WBl.allFinite()) return std::string("the ball has a non-finite state");
+  if (ball.v_WBl.norm() > kMaxBallSpeed)
+    return fmt::format("the ball moves at {:.3g} m/s (at most {} m/s)", ball.v_WBl.norm(), kMaxBallSpeed);
   return std::nullopt;
 }
 
@@ -402,10 +386,13 @@ void ScenarioRun::step() {
   }
 
   // A blown-up engine state is not an outcome: say so instead of reporting a fall.
-  if (const auto why = blow_up(model_, state_, ball_ ? &ball : nullptr))
-    throw DataError("simulation", fmt::format("t = {:.4f} s", now),
-                    fmt::format("the physics blew up: {}; a push, gain or time step far out of range?", *why));
   const FallCheck fall = check_fall(model_, state_);
+  std::optional<std::string> blown;
+  if (fall.blew_up) blown = check_blow_up(model_, state_);  // once, on the way out: the bare reason
+  else if (ball_) blown = ball_blow_up(ball);
+  if (blown)
+    throw DataError("simulation", fmt::format("t = {:.4f} s", now),
+                    fmt::format("the physics blew up: {}; a push, gain or time step far out of range?", *blown));
   if (fall.fell && !r_.fell) {
     r_.fell = true;
     r_.fall_time = now;
