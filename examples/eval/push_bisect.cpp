@@ -57,7 +57,7 @@ class Bisection {
       ++p.runs;
       sim_time_ += p.last.report.sim_time;
       wall_time_ += p.last.report.wall_time;
-      if (p.last.report.fell) {
+      if (p.last.report.fell || p.last.report.simulation_error) {  // a push that blows the engine up is not survived
         p.survived = false;
         p.failed_push_start = w.push_start;
         break;

@@ -14,6 +14,7 @@ PushedWalkRun run_pushed_walk(const PushedWalk& w, const BackendRegistry& backen
   s.seed = w.seed;
   const Eigen::Vector3d force_W(w.force * std::cos(w.direction), w.force * std::sin(w.direction), 0.0);
   if (w.force > 0) s.pushes.push_back({w.push_start, w.push_duration, force_W});
+  s.blow_up_is_error = false;  // a blown-up trial is recorded as a failure; the batch goes on
   PushedWalkRun run{run_walk_scenario(s, backends), ""};
   // fmt's "{}" prints the shortest text that reads back as the same double.
   run.replay = fmt::format("soccerbiped-walk --backend {} --duration {} --seed {}", w.backend, w.duration, w.seed);

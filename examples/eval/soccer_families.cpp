@@ -54,6 +54,7 @@ TrialResult run_soccer(const std::string& family, ScenarioSkill skill, const Soc
     s.goal = g;
     where = fmt::format("--goal {},{} --goal-width {}", set.goal_W.x(), set.goal_W.y(), set.goal_width);
   }
+  s.blow_up_is_error = false;  // a blown-up trial is recorded as a failure; the batch goes on
   const ScenarioReport r = run_walk_scenario(s, *in.backends);
   TrialResult out;
   out.params = {{"ball", {set.ball_W.x(), set.ball_W.y()}},
@@ -81,6 +82,8 @@ TrialResult run_soccer(const std::string& family, ScenarioSkill skill, const Soc
     out.metrics["max_ball_com"] = opt(scored, r.ball->max_distance_from_com);
     out.metrics["mean_speed"] = opt(scored, r.ball->mean_speed_after_first_touch);
   }
+  if (r.simulation_error)
+    for (auto& [key, value] : out.metrics) value.reset();  // numbers from a blown-up state mean nothing
   out.sim_time = r.sim_time;
   out.wall_time = r.wall_time;
   out.report_json = report_to_json(r);

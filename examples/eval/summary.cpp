@@ -23,6 +23,10 @@ std::string interval_cell(int successes, int trials) {
 
 namespace {
 
+bool blew_up(const TrialRecord& r) {
+  return r.report.is_object() && r.report.contains("simulation_error") && r.report["simulation_error"].is_string();
+}
+
 std::string median_cell(const std::vector<const TrialRecord*>& rows, const Metric& m) {
   std::vector<double> values;
   for (const TrialRecord* r : rows) {
@@ -60,6 +64,13 @@ std::string family_table(const FamilyDef& family, const std::vector<const TrialR
     md += fmt::format(" {:.1f}× |\n", median(rtf));
   }
   md += "\nMedians are over the trials where the metric applies (n of them).\n";
+  for (const std::string& engine : engines) {
+    int blown = 0;
+    for (const TrialRecord* r : records) blown += r->backend == engine && blew_up(*r) ? 1 : 0;
+    if (blown > 0)
+      md += fmt::format("\nOn {}, {} trial{} ended when the physics blew up (failures; see `simulation_error` in the records).\n",
+                        engine, blown, blown == 1 ? "" : "s");
+  }
   if (family.detail_tables) md += "\n" + family.detail_tables(records);
   return md;
 }

@@ -47,7 +47,9 @@ TrialResult run_trial(const WalkPushRanges& g, const TrialInput& in) {
                 {"duration", w.duration}};
   out.success = r.success;
   out.fell = r.fell;
-  const auto if_survived = [&](double v) { return r.fell ? std::nullopt : std::optional<double>(v); };
+  const auto if_survived = [&](double v) {
+    return r.fell || r.simulation_error ? std::nullopt : std::optional<double>(v);
+  };
   out.metrics["mean_speed"] = if_survived(r.mean_speed);
   out.metrics["lateral_offset"] = if_survived(std::abs(r.biped_end.y() - r.biped_start.y()));
   out.metrics["fall_after_push"] =

@@ -390,9 +390,14 @@ void ScenarioRun::step() {
   std::optional<std::string> blown;
   if (fall.blew_up) blown = check_blow_up(model_, state_);  // once, on the way out: the bare reason
   else if (ball_) blown = ball_blow_up(ball);
-  if (blown)
-    throw DataError("simulation", fmt::format("t = {:.4f} s", now),
-                    fmt::format("the physics blew up: {}; a push, gain or time step far out of range?", *blown));
+  if (blown) {
+    const DataError error("simulation", fmt::format("t = {:.4f} s", now),
+                          fmt::format("the physics blew up: {}; a push, gain or time step far out of range?", *blown));
+    if (sc_.blow_up_is_error) throw error;
+    r_.simulation_error = error.what();
+    finished_ = true;
+    return;
+  }
   if (fall.fell && !r_.fell) {
     r_.fell = true;
     r_.fall_time = now;
@@ -476,6 +481,7 @@ void ScenarioRun::finish_report() {
                      std::abs(*r_.kick->rest_distance - *sc_.kick_distance) <= 0.2 * *sc_.kick_distance;
       break;
   }
+  if (r_.simulation_error) r_.success = false;
   if (!report_done_ && !sc_.fel_save_path.empty()) {
     std::ofstream out(sc_.fel_save_path);
     if (!out) throw DataError("--fel-save", sc_.fel_save_path, "cannot open file for writing");

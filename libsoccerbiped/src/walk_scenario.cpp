@@ -46,6 +46,7 @@ std::string report_to_json(const ScenarioReport& r) {
   j["fell"] = r.fell;
   j["fall_time"] = r.fall_time ? nlohmann::json(*r.fall_time) : nlohmann::json(nullptr);
   j["fall_reason"] = r.fall_reason.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.fall_reason);
+  j["simulation_error"] = r.simulation_error ? nlohmann::json(*r.simulation_error) : nlohmann::json(nullptr);
   j["biped"] = {{"start", vec(r.biped_start)},
                 {"end", vec(r.biped_end)},
                 {"distance", r.distance},

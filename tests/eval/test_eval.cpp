@@ -278,3 +278,28 @@ TEST_CASE("push-bisect brackets the largest survived push", "[engine]") {
   }
   CHECK(r.report["success"] == true);
 }
+
+TEST_CASE("a trial whose physics blows up is a failed record, and the batch goes on", "[engine]") {
+  // 1e5 N for 0.2 s throws the 90 kg walker past 50 m/s: the blow-up guard's bound.
+  const RangesFile file = RangesFile::parse(R"({"schema": "soccerbiped.eval-ranges/1", "walk-push": {
+      "duration": 3.0, "push_start": [2.0, 2.0], "push_duration": [0.2, 0.2], "force": [100000, 100000],
+      "direction_deg": [0, 0]}})",
+                                            "r.json");
+  const FamilyDef& family = find_family("walk-push");
+  BatchPlan plan;
+  plan.family = &family;
+  plan.trial = family.configure(file.section("walk-push"), {});
+  plan.backends = {builtin_backends().names().front()};
+  plan.trials = 2;
+  plan.jobs = 2;
+  const std::vector<TrialRecord> records = run_batch(plan, builtin_backends());
+  REQUIRE(records.size() == 2);
+  for (const TrialRecord& r : records) {
+    CHECK_FALSE(r.success);
+    CHECK_FALSE(r.fell);
+    REQUIRE(r.report["simulation_error"].is_string());
+    CHECK_THAT(r.report["simulation_error"].get<std::string>(), Contains("the physics blew up"));
+    CHECK_FALSE(r.metrics.at("mean_speed").has_value());
+  }
+  CHECK_THAT(summary_tables(records), Contains("2 trials ended when the physics blew up"));
+}

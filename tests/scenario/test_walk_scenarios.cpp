@@ -199,7 +199,17 @@ TEST_CASE("a push that blows the engine up is an error naming the body and time,
     CHECK_THAT(e.path(), Catch::Matchers::StartsWith("t = 1.0"));
     CHECK_THAT(e.reason(), Catch::Matchers::StartsWith("the physics blew up: "));
   }
+  // Asked not to throw, the run ends at the blow-up and the report says so.
+  s.blow_up_is_error = false;
+  const ScenarioReport blown = run_walk_scenario(s, backends());
+  REQUIRE(blown.simulation_error);
+  CHECK_THAT(*blown.simulation_error, Catch::Matchers::StartsWith("simulation: t = 1.0"));
+  CHECK_FALSE(blown.success);
+  CHECK_FALSE(blown.fell);
+  CHECK(blown.sim_time < 1.5);
+  CHECK_THAT(report_to_json(blown), Catch::Matchers::Contains("\"simulation_error\": \"simulation: t = 1.0"));
   // A hard but physical push is still a fall.
+  s.blow_up_is_error = true;
   s.pushes = {{1.0, 0.2, Eigen::Vector3d(3000, 0, 0)}};
   const ScenarioReport r = run_walk_scenario(s, backends());
   CHECK(r.fell);

@@ -97,6 +97,11 @@ struct WalkScenario {
   /// Tracking error is averaged from this time on [s] (after start-up and learning).
   double tracking_window_start = 20.0;
   bool stop_on_fall = true;
+  /// A blown-up engine state (see check_blow_up) throws DataError("simulation",
+  /// ...), which programs turn into exit 2. Off, the run ends there and the
+  /// report says why (`simulation_error`, success false): a batch of random
+  /// trials records the trial and goes on.
+  bool blow_up_is_error = true;
   std::string trace_path;     ///< CSV trace at 200 Hz; empty for none
 };
 
@@ -173,6 +178,8 @@ struct ScenarioReport {
   bool success = false, fell = false;
   std::optional<double> fall_time;
   std::string fall_reason;
+  /// Set when the physics blew up and blow_up_is_error was off: what and when.
+  std::optional<std::string> simulation_error;
   Eigen::Vector3d biped_start = Eigen::Vector3d::Zero(), biped_end = Eigen::Vector3d::Zero();
   double distance = 0.0, mean_speed = 0.0;
   int steps_taken = 0;        ///< footsteps
