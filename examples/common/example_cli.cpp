@@ -82,6 +82,8 @@ void apply_learning_options(const LearningOptions& o, WalkScenario* s) {
   else if (o.fel == "off") s->fel = false;
   else if (!o.fel.empty()) throw DataError("--fel", o.fel, "expected on or off");
   s->gain_scale = require_positive(o.gain_scale, "--gain-scale");
+  if (s->gain_scale > kMaxGainScale)
+    throw DataError("--gain-scale", "", fmt::format("must be <= {}, got {}", kMaxGainScale, s->gain_scale));
   s->fel_load_path = o.fel_load;
   s->fel_save_path = o.fel_save;
 }
@@ -103,6 +105,12 @@ void add_walk_options(CLI::App& app, WalkOptions& o) {
 void apply_walk_options(const CLI::App& app, const WalkOptions& o, WalkScenario* s) {
   if (app.count("--speed")) s->speed = require_finite(o.speed, "--speed");
   s->command.heading = require_finite(o.heading, "--heading");
+  const auto heading_in_range = [](double h, const std::string& text, const char* option) {
+    if (!(std::abs(h) <= kMaxHeading))
+      throw DataError(option, text, fmt::format("heading must be within ±{:.4g} rad (radians, not degrees)", kMaxHeading));
+    return h;
+  };
+  heading_in_range(s->command.heading, fmt::format("{}", o.heading), "--heading");
   // Every "from time T" event starts at T >= 0 (the run starts at 0).
   const auto event_time = [](double time, const std::string& text, const char* option) {
     if (time < 0) throw DataError(option, text, "time must be >= 0");
@@ -110,7 +118,7 @@ void apply_walk_options(const CLI::App& app, const WalkOptions& o, WalkScenario*
   };
   for (const std::string& t : o.turns) {
     const auto v = parse_number_list(t, 2, "--turn");
-    s->headings.push_back({event_time(v[0], t, "--turn"), v[1]});
+    s->headings.push_back({event_time(v[0], t, "--turn"), heading_in_range(v[1], t, "--turn")});
   }
   for (const std::string& t : o.footsteps) {
     const auto v = parse_number_list(t, 2, "--footstep");

@@ -50,8 +50,10 @@ void validate(const WalkScenario& s) {
   };
   for (std::size_t i = 0; i < s.headings.size(); ++i) {
     event_time(s.headings[i].time, fmt::format("headings/{}", i));
-    if (!std::isfinite(s.headings[i].heading))
-      throw DataError("scenario", fmt::format("headings/{}", i), "heading must be finite");
+    const double h = s.headings[i].heading;
+    if (!(std::abs(h) <= kMaxHeading))
+      throw DataError("scenario", fmt::format("headings/{}", i),
+                      fmt::format("heading must be within ±{:.4g} rad (radians, not degrees), got {}", kMaxHeading, h));
   }
   for (std::size_t i = 0; i < s.speeds.size(); ++i) {
     event_time(s.speeds[i].time, fmt::format("speeds/{}", i));
@@ -66,9 +68,11 @@ void validate(const WalkScenario& s) {
       throw DataError("scenario", fmt::format("lateral_speeds/{}", i),
                       fmt::format("must be in [-{0}, {0}] m/s, got {1}", kMaxLateralSpeed, v));
   }
-  if (!std::isfinite(s.command.heading)) throw DataError("scenario", "heading", "must be finite");
-  if (!(s.gain_scale > 0) || !std::isfinite(s.gain_scale))
-    throw DataError("scenario", "gain_scale", fmt::format("must be > 0, got {}", s.gain_scale));
+  if (!(std::abs(s.command.heading) <= kMaxHeading))
+    throw DataError("scenario", "heading",
+                    fmt::format("must be within ±{:.4g} rad (radians, not degrees), got {}", kMaxHeading, s.command.heading));
+  if (!(s.gain_scale > 0 && s.gain_scale <= kMaxGainScale))
+    throw DataError("scenario", "gain_scale", fmt::format("must be in (0, {}], got {}", kMaxGainScale, s.gain_scale));
   if (s.ball && (!s.ball->p_W.allFinite() || !s.ball->v_W.allFinite()))
     throw DataError("--ball", "", "coordinates must be finite numbers");
   // Far beyond any field, positions lose the precision contact needs, and a

@@ -68,7 +68,17 @@ TEST_CASE("a scenario's commands are checked before any engine is asked for a wo
   CHECK_THAT(error_of(sideways), Equals("scenario: lateral_speeds/0: must be in [-1, 1] m/s, got -1.5"));
   WalkScenario turn = s;
   turn.headings = {{2.0, std::nan("")}};
-  CHECK_THAT(error_of(turn), Equals("scenario: headings/0: heading must be finite"));
+  CHECK_THAT(error_of(turn), Equals("scenario: headings/0: heading must be within ±12.57 rad (radians, not degrees), got nan"));
+  turn.headings = {{2.0, 90.0}};  // degrees by mistake
+  CHECK_THAT(error_of(turn), Equals("scenario: headings/0: heading must be within ±12.57 rad (radians, not degrees), got 90"));
+  turn.headings = {{2.0, -12.5}};  // two turns less a bit: still a heading
+  CHECK_THAT(error_of(turn), Catch::Matchers::StartsWith("backend: ode: unknown backend"));
+  WalkScenario facing = s;
+  facing.command.heading = 1e300;
+  CHECK_THAT(error_of(facing), Equals("scenario: heading: must be within ±12.57 rad (radians, not degrees), got 1e+300"));
+  WalkScenario stiff = s;
+  stiff.gain_scale = 1e9;
+  CHECK_THAT(error_of(stiff), Equals("scenario: gain_scale: must be in (0, 100], got 1000000000"));
   WalkScenario far = s;
   far.skill = ScenarioSkill::kDribble;
   far.ball = BallRelease{};

@@ -37,6 +37,11 @@ struct Push {
 /// controller of this character keeps its feet; the run would only fall.
 constexpr double kMaxWalkSpeed = 3.0;
 constexpr double kMaxLateralSpeed = 1.0;
+/// Headings [rad] are accepted within ±kMaxHeading (two turns): any direction
+/// is within one turn, and a larger number is most likely degrees.
+constexpr double kMaxHeading = 4.0 * 3.14159265358979323846;
+/// gain_scale is accepted in (0, kMaxGainScale].
+constexpr double kMaxGainScale = 100.0;
 
 struct HeadingEvent { double time = 0.0; double heading = 0.0; };
 struct SpeedEvent { double time = 0.0; double speed = 0.0; };
