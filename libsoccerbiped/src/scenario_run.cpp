@@ -399,6 +399,7 @@ void ScenarioRun::step() {
                           fmt::format("the physics blew up: {}; a push, gain or time step far out of range?", *blown));
     if (sc_.blow_up_is_error) throw error;
     r_.simulation_error = error.what();
+    if (!r_.samples.empty() && r_.samples.back().time == now) r_.samples.pop_back();  // taken this tick: noise
     finished_ = true;
     return;
   }
@@ -432,16 +433,19 @@ void ScenarioRun::finish_report() {
   r_.steps = world_->steps();
   r_.wall_time = wall_;
   r_.real_time_factor = wall_ > 0 ? r_.sim_time / wall_ : 0.0;
-  r_.biped_end = state_.p_WCom;
+  // After a blow-up the state is noise: end where the last 10 Hz sample was.
+  const WalkSample* last_sane = r_.simulation_error && !r_.samples.empty() ? &r_.samples.back() : nullptr;
+  r_.biped_end = last_sane ? last_sane->p_WCom : state_.p_WCom;
   const Eigen::Vector3d travel = r_.biped_end - r_.biped_start;
   r_.distance = travel.head<2>().norm();
-  r_.mean_speed = r_.sim_time > 0 ? r_.distance / r_.sim_time : 0.0;
+  const double travel_time = last_sane ? last_sane->time : r_.sim_time;
+  r_.mean_speed = travel_time > 0 ? r_.distance / travel_time : 0.0;
   r_.steps_taken = controller_->steps_taken();
-  r_.final_heading = heading_of(state_.bodies[model_.root].q_WB);
+  r_.final_heading = last_sane ? last_sane->heading : heading_of(state_.bodies[model_.root].q_WB);
   r_.tracking_error_rms = tracking_n_ > 0 ? std::sqrt(tracking_sum_ / tracking_n_) : 0.0;
   if (ball_) {
     BallReport& br = *r_.ball;
-    br.end = world_->ball_state(*ball_).p_WBl;
+    br.end = last_sane && last_sane->p_WBall ? *last_sane->p_WBall : world_->ball_state(*ball_).p_WBl;
     br.distance_travelled = (br.end - br.start).head<2>().norm();
     // Mean ball speed toward where it went, first touch → goal (or the end).
     if (br.first_touch_time) {

@@ -207,6 +207,9 @@ TEST_CASE("a push that blows the engine up is an error naming the body and time,
   CHECK_FALSE(blown.success);
   CHECK_FALSE(blown.fell);
   CHECK(blown.sim_time < 1.5);
+  // Its end point is the last sane sample (the pelvis was thrown km away), walked at a walking speed.
+  CHECK(blown.distance < 2.0);
+  CHECK(blown.mean_speed < 2.0);
   CHECK_THAT(report_to_json(blown), Catch::Matchers::Contains("\"simulation_error\": \"simulation: t = 1.0"));
   // A hard but physical push is still a fall.
   s.blow_up_is_error = true;
