@@ -11,6 +11,7 @@ add_executable(soccerbiped_unit_tests
   unit/test_character_loader.cpp
   unit/test_curve_and_stable_pd.cpp
   unit/test_fel.cpp
+  unit/test_footstep_def.cpp
   unit/test_fall_detector.cpp
   unit/test_kinematics.cpp
   unit/test_leg_ik.cpp

@@ -96,8 +96,8 @@ void add_walk_options(CLI::App& app, WalkOptions& o) {
   app.add_option("--sideways-at", o.laterals, "T,V: from time T step sideways at V m/s (+ left); repeatable");
   app.add_option("--footstep", o.footsteps,
                  "X,Y: request the next step's ankle X forward of the stance ankle and Y toward the swing side [m]; "
-                 "repeatable, taken in order. Experimental: the swing then follows the request by leg IK without "
-                 "balance feedback, and the walk falls within a few steps");
+                 "repeatable, taken in order. The step's time and a learned hip roll steer the landing: within a few cm "
+                 "for lengths 0.2-0.55 m that change smoothly at the walk's own width, not for widths that vary");
   app.add_option("--footsteps-from", o.footsteps_from, "time the first requested step may start [s]")
       ->capture_default_str();
 }

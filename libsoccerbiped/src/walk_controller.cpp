@@ -208,8 +208,27 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
 
   // Speed: schedule feed-forward plus the per-step correction.
   v_des_ = schedule_v_des(command.speed) + speed_correction_;
-  const double duration = gs.duration * schedule_duration_scale(command.speed) *
-                          (command.swing ? std::max(0.2, command.swing->duration_scale) : 1.0);
+  // A commanded footstep sets this step's time at its start: the COM covers
+  // about v·T, and the foot lands where the feedback puts it ahead of the COM.
+  const double scheduled = gs.duration * schedule_duration_scale(command.speed);
+  const bool step_start = step_time_ == 0.0;
+  double step_d0 = 0.0, step_v0 = 0.0;  // COM ahead of the stance ankle, and its speed, at the start [m, m/s]
+  if (step_start) {
+    const Eigen::Vector3d forward_W = q_WCsw * Eigen::Vector3d::UnitX();
+    step_d0 = (state.p_WCom - state.joints[ankle_[st]].anchor_W).dot(forward_W);
+    step_v0 = std::max(0.2, state.v_WCom.dot(forward_W));
+    footstep_time_scale_ = 1.0;
+    if (command.footstep_C) {
+      const double needed =
+          (command.footstep_C->x() + footstep_length_bias_ - step_d0 - landing_lead_[sw]) / step_v0;
+      footstep_time_scale_ = std::clamp(needed / (scheduled * contact_time_ratio_), def_.footstep.time_scale_min,
+                                        def_.footstep.time_scale_max);
+    }
+  }
+  const double duration =
+      scheduled * (command.swing ? std::max(0.2, command.swing->duration_scale) : 1.0) * footstep_time_scale_;
+  if (step_start) predicted_step_length_ = step_d0 + step_v0 * duration * contact_time_ratio_ + landing_lead_[sw];
+  planned_step_time_ = duration;
 
   // Balance feedback inputs in the character frame.
   const Eigen::Vector3d d_C = q_WC.conjugate() * (state.p_WCom - state.joints[ankle_[st]].anchor_W);
@@ -265,39 +284,16 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
     knee = Eigen::Quaterniond(Eigen::AngleAxisd(knee_angle, Eigen::Vector3d::UnitY()));
   }
 
-  // A commanded footstep: the swing ankle follows a path to it by leg IK.
-  if (!swing_start_known_) {
-    swing_start_W_ = state.joints[ankle_[sw]].anchor_W;
-    swing_start_known_ = true;
-  }
+  // A commanded footstep: the learned width bias rolls the swing hip outward
+  // (about the heading frame's x axis, as a skill's roll is applied).
   footstep_target_W_.reset();
   if (command.footstep_C) {
-    const Eigen::Vector3d stance_ankle = state.joints[ankle_[st]].anchor_W;
-    const Eigen::Vector3d target =
-        stance_ankle + q_WCsw * Eigen::Vector3d(command.footstep_C->x(), command.footstep_C->y(), 0.0);
-    footstep_target_W_ = target;
-    constexpr double kReach = 0.8;       // phase by which the ankle is over the target
-    constexpr double kClearance = 0.08;  // swing height [m]
-    constexpr double kPress = 0.04;      // then aim this far below to touch down [m]
-    constexpr double kLead = 0.12;       // the servos lag the path by about this much phase
-    const double phi_path = std::min(phi + kLead, 1.0);
-    const double u = std::clamp(phi_path / kReach, 0.0, 1.0);
-    const double s = u * u * (3.0 - 2.0 * u);  // smoothstep
-    Eigen::Vector3d ankle = swing_start_W_ + s * (target - swing_start_W_);
-    ankle.z() += phi_path < kReach ? kClearance * std::sin(M_PI * u)
-                                   : -kPress * (phi_path - kReach) / (1.0 - kReach);
-    swing_ankle_desired_W_ = ankle;
-    const Eigen::Vector3d p_HA_F = q_WCsw.conjugate() * (ankle - state.joints[hip_[sw]].anchor_W);
-    const LegIkSolution ik = solve_leg_ik(leg_[sw], p_HA_F);
-    target_[hip_[sw]] = ik.q_FT;
-    character_frame_[hip_[sw]] = true;
-    target_[knee_[sw]] = Eigen::Quaterniond(Eigen::AngleAxisd(ik.knee, Eigen::Vector3d::UnitY()));
-    character_frame_[knee_[sw]] = false;
-    strength_[hip_[sw]] = strength_[knee_[sw]] = 1.0;
-    // Keep the swing foot flat so its toes cannot stub the ground on the way.
-    target_[ankle_[sw]] = Eigen::Quaterniond::Identity();
-    character_frame_[ankle_[sw]] = true;
-    strength_[ankle_[sw]] = 1.0;
+    footstep_target_W_ = state.joints[ankle_[st]].anchor_W +
+                         q_WCsw * Eigen::Vector3d(command.footstep_C->x(), command.footstep_C->y(), 0.0);
+    const double outward = stance_ == Side::kLeft ? -1.0 : 1.0;  // +y for a left swing
+    const double leg_length = leg_[sw].thigh + leg_[sw].shank_S.norm();
+    Eigen::Quaterniond& hip = target_[hip_[sw]];
+    hip = Eigen::Quaterniond(Eigen::AngleAxisd(outward * footstep_width_bias_ / leg_length, Eigen::Vector3d::UnitX())) * hip;
   }
 
   // Joint servos (plus learned feed-forward, kept in the character frame in
@@ -454,12 +450,41 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
       const bool turning = std::abs(wrap_angle(facing - step_start_heading_)) > 0.12;
       if (turning)
         lateral_correction_ *= 0.5;
-      else if (command.lateral_speed != 0.0 || lateral_correction_ != 0.0)
+      // Footsteps are placed relative to the stance foot, so a sideways drift
+      // would show in every one of them: hold the sideways speed at zero then too.
+      else if (command.lateral_speed != 0.0 || lateral_correction_ != 0.0 || command.footstep_C)
         lateral_correction_ = std::clamp(lateral_correction_ + def_.steering.lateral_gain * (command.lateral_speed - pair),
                                          -def_.steering.lateral_correction_limit, def_.steering.lateral_correction_limit);
     }
     switch_stance(state);
   }
+}
+
+void WalkController::learn_landing(const CharacterState& state, Side old_stance) {
+  // Learned from every step, footstep or not, so the first request finds them ready.
+  constexpr double kLeadRate = 0.5;          // per step
+  constexpr double kContactRatioRate = 0.3;  // per step
+  const Eigen::Quaterniond q_WC = heading_rotation(heading_of(state.bodies[model_.root].q_WB));
+  const Eigen::Vector3d forward_W = q_WC * Eigen::Vector3d::UnitX();
+  const int s_new = static_cast<int>(stance_);
+  const double lead = (last_footstep_W_ - state.p_WCom).dot(forward_W);
+  landing_lead_[s_new] += kLeadRate * (lead - landing_lead_[s_new]);
+  if (planned_step_time_ > 0.0 && step_time_ > 0.0)
+    contact_time_ratio_ +=
+        kContactRatioRate * (std::clamp(step_time_ / planned_step_time_, 0.5, 1.5) - contact_time_ratio_);
+  // The timing model's error, low-passed: learned on plain steps too, so a
+  // first request is timed as well as the tenth.
+  const FootstepDef& f = def_.footstep;
+  const double length = (last_footstep_W_ - state.joints[ankle_[static_cast<int>(old_stance)]].anchor_W).dot(forward_W);
+  footstep_length_bias_ =
+      std::clamp(footstep_length_bias_ + f.length_rate * (predicted_step_length_ - length - footstep_length_bias_),
+                 -f.length_bias_limit, f.length_bias_limit);
+  if (!footstep_target_W_) return;
+  // The width: a per-step integrator of the sideways miss.
+  const Eigen::Vector3d miss_C = q_WC.conjugate() * (*footstep_target_W_ - last_footstep_W_);
+  const double outward = old_stance == Side::kLeft ? -1.0 : 1.0;  // of the foot that landed: −y for the right
+  footstep_width_bias_ =
+      std::clamp(footstep_width_bias_ + f.width_gain * outward * miss_C.y(), -f.width_bias_limit, f.width_bias_limit);
 }
 
 void WalkController::switch_stance(const CharacterState& state) {
@@ -473,8 +498,8 @@ void WalkController::switch_stance(const CharacterState& state) {
   }
   if (stance_ != old) {
     last_footstep_W_ = state.joints[ankle_[static_cast<int>(stance_)]].anchor_W;
+    learn_landing(state, old);
     last_footstep_target_W_ = footstep_target_W_;
-    swing_start_W_ = state.joints[ankle_[static_cast<int>(old)]].anchor_W;  // the old stance foot lifts next
     ++steps_taken_;
   }
   if (def_.fel.enabled) fel_.flush();  // close the last bins of the finished state

@@ -163,6 +163,24 @@ WalkControllerDef parse_document(const nlohmann::json& doc, const std::string& s
     }
   }
 
+  if (root.has("footstep")) {
+    const JsonNode f = root.at("footstep");
+    FootstepDef& fs = def.footstep;
+    if (f.has("time_scale")) {
+      const JsonNode r = f.at("time_scale");
+      r.array_size(2);
+      fs.time_scale_min = r.at(std::size_t{0}).positive();
+      fs.time_scale_max = r.at(std::size_t{1}).positive();
+      if (!(fs.time_scale_min <= 1.0 && fs.time_scale_max >= 1.0))
+        r.fail(fmt::format("must contain 1, got [{}, {}]", fs.time_scale_min, fs.time_scale_max));
+    }
+    for (auto [key, value] : {std::pair{"length_rate", &fs.length_rate}, {"length_bias_limit", &fs.length_bias_limit},
+                              {"width_gain", &fs.width_gain}, {"width_bias_limit", &fs.width_bias_limit}}) {
+      *value = optional_number(f, key, *value);
+      if (*value < 0.0 || *value > 1.0) f.at(key).fail(fmt::format("must be in [0, 1], got {}", *value));
+    }
+  }
+
   if (root.has("fel")) {
     const JsonNode f = root.at("fel");
     if (f.has("enabled")) def.fel.enabled = f.at("enabled").boolean();

@@ -35,6 +35,19 @@ double settle_time(const ScenarioReport& r, double t0, double target, double tol
   return 1e9;
 }
 
+// Landing errors [m] of the requested footsteps, in request order.
+std::vector<double> footstep_errors(const ScenarioReport& r) {
+  std::vector<double> e;
+  for (const Footstep& f : r.footsteps)
+    if (f.target_W) e.push_back((f.p_W - *f.target_W).head<2>().norm());
+  return e;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
 }  // namespace
 
 TEST_CASE("the default walk goes 120 s without falling", "[scenario]") {
@@ -99,6 +112,33 @@ TEST_CASE("side steps of 0.2 m left and right: sideways at 0.58 m/s with no forw
   int steps = 0;
   for (const Footstep& f : r.footsteps) steps += f.time >= 15.0 ? 1 : 0;
   CHECK(std::abs(lateral) * 10.0 / steps == Approx(0.2).epsilon(0.25));
+}
+
+TEST_CASE("requested footsteps of 0.2 to 0.55 m land within a few cm", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  WalkScenario s = walk(backend, 20.0);
+  // 20 steps, one sine period of length, at the walk's own width.
+  for (int k = 0; k < 20; ++k) s.footstep_plan.emplace_back(0.375 + 0.175 * std::sin(2.0 * M_PI * k / 20.0), 0.2);
+  const ScenarioReport r = run_walk_scenario(s, backends());
+  REQUIRE_FALSE(r.fell);
+  const std::vector<double> e = footstep_errors(r);
+  REQUIRE(e.size() == 20);
+  INFO("median " << median(e) << " m, largest " << *std::max_element(e.begin(), e.end()) << " m");
+  CHECK(median(e) < 0.03);
+  CHECK(*std::max_element(e.begin(), e.end()) < 0.06);
+}
+
+TEST_CASE("requested footsteps at the walk's own step land within 1.5 cm", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  WalkScenario s = walk(backend, 16.0);
+  s.footstep_plan.assign(20, Eigen::Vector2d(0.385, 0.2));
+  const ScenarioReport r = run_walk_scenario(s, backends());
+  REQUIRE_FALSE(r.fell);
+  const std::vector<double> e = footstep_errors(r);
+  REQUIRE(e.size() == 20);
+  CHECK(*std::max_element(e.begin(), e.end()) < 0.015);
 }
 
 TEST_CASE("a 180 degree turn on the spot", "[scenario]") {

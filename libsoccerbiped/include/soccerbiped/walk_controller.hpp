@@ -51,8 +51,9 @@ struct WalkCommand {
   /// coronal balance feedback then regulates v_y − lateral_speed.
   double lateral_speed = 0.0;
   /// Where the swing ankle should land, relative to the stance ankle, in the
-  /// (swing) character frame: x forward, y left [m]. While set, the swing leg
-  /// follows a path to it by inverse kinematics instead of the balance feedback.
+  /// (swing) character frame: x forward, y left [m]. The balance feedback still
+  /// places the foot; the step's time and a learned swing-hip roll steer where
+  /// it lands (FootstepDef). Set it at the step's start and keep it to touch-down.
   std::optional<Eigen::Vector2d> footstep_C;
   /// Skill changes to the current swing (empty: plain walking).
   std::optional<SwingAdjust> swing;
@@ -86,8 +87,6 @@ class WalkController {
   double desired_velocity() const { return v_des_; }
   /// The swing ankle target of the current step when a footstep is commanded [m], W.
   const std::optional<Eigen::Vector3d>& footstep_target_W() const { return footstep_target_W_; }
-  /// Where the footstep path wants the swing ankle this tick [m], W (when a footstep is commanded).
-  const Eigen::Vector3d& swing_ankle_desired_W() const { return swing_ankle_desired_W_; }
   /// The target the step that just ended aimed at (set at touch-down), if any.
   const std::optional<Eigen::Vector3d>& last_footstep_target_W() const { return last_footstep_target_W_; }
   /// Where the last touch-down put the new stance ankle [m], W.
@@ -115,6 +114,8 @@ class WalkController {
 
   void bind(const CharacterModel& model);
   void switch_stance(const CharacterState& state);
+  /// At a touch-down: the landing lead, contact-time ratio and footstep biases.
+  void learn_landing(const CharacterState& state, Side old_stance);
   double schedule_duration_scale(double speed) const;
   double schedule_v_des(double speed) const;
 
@@ -154,9 +155,14 @@ class WalkController {
   Eigen::Vector3d step_start_com_W_ = Eigen::Vector3d::Zero();
   double step_start_heading_ = 0.0;
   Eigen::Vector3d last_footstep_W_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d swing_start_W_ = Eigen::Vector3d::Zero();  // swing ankle at lift-off
-  bool swing_start_known_ = false;
-  Eigen::Vector3d swing_ankle_desired_W_ = Eigen::Vector3d::Zero();
+  // Commanded footsteps (FootstepDef).
+  double footstep_time_scale_ = 1.0;   // this step's time scale
+  double planned_step_time_ = 0.0;     // this step's planned duration [s]
+  double contact_time_ratio_ = 0.9;    // touch-down time over planned duration, learned
+  std::array<double, 2> landing_lead_{0.15, 0.15};  // by side: ankle ahead of the COM at touch-down [m]
+  double footstep_length_bias_ = 0.0;  // [m]
+  double predicted_step_length_ = 0.0;  // by the timing model, at the step's start [m]
+  double footstep_width_bias_ = 0.0;   // outward [m]
   std::optional<Eigen::Vector3d> footstep_target_W_, last_footstep_target_W_;
 };
 

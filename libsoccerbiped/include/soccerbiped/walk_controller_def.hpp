@@ -93,6 +93,23 @@ struct SteeringDef {
   double swing_frame_lead = 0.4;         ///< swing targets lead the pelvis heading by ≤ this [rad]
 };
 
+/// Commanded footsteps (WalkCommand::footstep_C). The balance-feedback swing is
+/// kept: a swing put on the request by leg IK lost balance within three steps.
+/// Length is bought with step time, T = (L − d₀ − lead)/v, from the COM's place
+/// d₀ and speed v at the step's start and where the foot lands ahead of the COM
+/// (learned per side from every step), less the model's error (low-passed over
+/// every step). The width is a per-step integrator on the swing-hip roll.
+struct FootstepDef {
+  double time_scale_min = 0.6;     ///< bounds on a step's time scale
+  double time_scale_max = 1.6;
+  double length_rate = 0.5;        ///< low-pass rate, per step, of the timing model's length error
+  double length_bias_limit = 0.2;  ///< [m]
+  /// Per step, of the width error, as a swing-hip roll (both sides alike: a
+  /// bias on one side only moves the COM sideways and the next step errs more).
+  double width_gain = 0.3;
+  double width_bias_limit = 0.15;  ///< [m]
+};
+
 struct FelDef {
   bool enabled = false;
   int bins = 100;        ///< phase bins per state (20..1000)
@@ -135,6 +152,7 @@ struct WalkControllerDef {
   Side start_stance = Side::kLeft;
   double contact_force = 20.0;           ///< swing foot + toes vertical force that counts as a touch-down [N]
   SteeringDef steering;
+  FootstepDef footstep;
   FelDef fel;
 };
 

@@ -1,0 +1,65 @@
+// The controller file's footstep section: read, defaulted and checked.
+
+#include <string>
+
+#include <catch2/catch.hpp>
+
+#include "soccerbiped/character_loader.hpp"
+#include "soccerbiped/data_error.hpp"
+#include "soccerbiped/walk_controller_loader.hpp"
+
+using namespace soccerbiped;
+
+namespace {
+
+std::string with(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+std::string error_for(const std::string& text) {
+  try {
+    parse_walk_controller(text, "walk.json", default_character());
+  } catch (const DataError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+}  // namespace
+
+TEST_CASE("the controller file's footstep settings are read and checked") {
+  const std::string text = default_walk_controller_json();
+  const FootstepDef read = parse_walk_controller(text, "walk.json", default_character()).footstep;
+  CHECK(read.time_scale_min == 0.6);
+  CHECK(read.time_scale_max == 1.6);
+  CHECK(read.length_rate == 0.5);
+  CHECK(read.width_gain == 0.3);
+  const std::string gain = "\"width_gain\": 0.3";
+  CHECK(parse_walk_controller(with(text, gain, "\"width_gain\": 0.1"), "walk.json", default_character())
+            .footstep.width_gain == 0.1);
+  CHECK(error_for(with(text, gain, "\"width_gain\": 2")) == "walk.json: /footstep/width_gain: must be in [0, 1], got 2");
+  CHECK(error_for(with(text, "\"length_rate\": 0.5", "\"length_rate\": -0.1")) ==
+        "walk.json: /footstep/length_rate: must be in [0, 1], got -0.1");
+  // A range that cannot keep the walk's own step time.
+  CHECK(error_for(with(text, "[0.6, 1.6]", "[1.2, 1.6]")) ==
+        "walk.json: /footstep/time_scale: must contain 1, got [1.2, 1.6]");
+  CHECK_THAT(error_for(with(text, "[0.6, 1.6]", "[0.6]")), Catch::Matchers::StartsWith("walk.json: /footstep/time_scale"));
+  CHECK_THAT(error_for(with(text, "[0.6, 1.6]", "[0, 1.6]")),
+             Catch::Matchers::StartsWith("walk.json: /footstep/time_scale/0: must be > 0"));
+}
+
+TEST_CASE("a controller file without a footstep section takes the defaults") {
+  const std::string text = default_walk_controller_json();
+  const std::size_t from = text.find("  \"footstep\": {");
+  REQUIRE(from != std::string::npos);
+  const std::size_t to = text.find("},\n", from) + 3;
+  std::string without = text;
+  without.erase(from, to - from);
+  const FootstepDef d = parse_walk_controller(without, "walk.json", default_character()).footstep;
+  const FootstepDef defaults;
+  CHECK(d.time_scale_min == defaults.time_scale_min);
+  CHECK(d.length_bias_limit == defaults.length_bias_limit);
+  CHECK(d.width_bias_limit == defaults.width_bias_limit);
+}
