@@ -37,6 +37,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SB_EMBED_SOURCE
 add_library(soccerbiped_eval STATIC
   eval/batch.cpp
   eval/families.cpp
+  eval/footsteps.cpp
   eval/progress.cpp
   eval/push_bisect.cpp
   eval/soccer_families.cpp

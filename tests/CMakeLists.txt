@@ -117,7 +117,7 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
     --fel off --fel-load ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_walk.json)
   set(_e soccerbiped-eval)
   set(_wp run --family walk-push --trials 2)
-  sb_cli_test("eval: unknown family" ${_e} 2 "unknown family 'dribbel' \\(known: walk-push, push-bisect, kick, kick-long, kick-aim, kick-distance, dribble, moving-ball\\)"
+  sb_cli_test("eval: unknown family" ${_e} 2 "unknown family 'dribbel' \\(known: walk-push, push-bisect, footsteps, kick, kick-long, kick-aim, kick-distance, dribble, moving-ball\\)"
     run --family dribbel --trials 2)
   sb_cli_test("eval: zero trials" ${_e} 2 "--trials: must be > 0, got 0" run --family walk-push --trials 0)
   sb_cli_test("eval: negative trials" ${_e} 2 "--trials: must be > 0, got -3" run --family walk-push --trials -3)

@@ -14,6 +14,9 @@ namespace soccerbiped::eval {
 FamilyDef walk_push_family();
 /// For evenly spaced directions, the largest survived torso push by bisection.
 FamilyDef push_bisect_family();
+/// The walk asked for runs of footsteps of wandering length and width;
+/// success = no fall and every step within the tolerance.
+FamilyDef footsteps_family();
 /// The soccer skills (soccer_families.cpp): a penalty kick from a random start,
 /// an open-field kick of a commanded distance, a dribble, a rolling ball.
 FamilyDef kick_family();

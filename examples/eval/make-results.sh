@@ -23,6 +23,7 @@ kick_long_trials=${KICK_LONG_TRIALS:-20}
 kick_aim_trials=${KICK_AIM_TRIALS:-20}
 dribble_trials=${DRIBBLE_TRIALS:-50}
 moving_ball_trials=${MOVING_BALL_TRIALS:-20}
+footsteps_trials=${FOOTSTEPS_TRIALS:-20}
 seed=${SEED:-1}
 jobs=${JOBS:-$(nproc)}
 throughput_trials=${THROUGHPUT_TRIALS:-30}
@@ -57,13 +58,14 @@ run_family() {  # family trials
 }
 run_family walk-push "$walk_push_trials"
 run_family push-bisect "$bisect_directions"
+run_family footsteps "$footsteps_trials"
 run_family kick "$kick_trials"
 run_family kick-long "$kick_long_trials"
 run_family kick-aim "$kick_aim_trials"
 run_family kick-distance "$kick_distance_trials"
 run_family dribble "$dribble_trials"
 run_family moving-ball "$moving_ball_trials"
-tables=$("$evaluate" merge "$work/walk-push.jsonl" "$work/push-bisect.jsonl" "$work/kick.jsonl" "$work/kick-long.jsonl" "$work/kick-aim.jsonl" \
+tables=$("$evaluate" merge "$work/walk-push.jsonl" "$work/push-bisect.jsonl" "$work/footsteps.jsonl" "$work/kick.jsonl" "$work/kick-long.jsonl" "$work/kick-aim.jsonl" \
   "$work/kick-distance.jsonl" "$work/dribble.jsonl" "$work/moving-ball.jsonl" --out "$work/all.jsonl")
 
 throughput=""

@@ -118,7 +118,7 @@ TEST_CASE("ranges errors name the file, the JSON path and the reason") {
   CHECK_THROWS_WITH(RangesFile::load("/no/such/ranges.json"),
                     Equals("/no/such/ranges.json: cannot open file for reading"));
   CHECK_THROWS_WITH(find_family("penalty"),
-                    Equals("--family: unknown family 'penalty' (known: walk-push, push-bisect, kick, kick-long, kick-aim, "
+                    Equals("--family: unknown family 'penalty' (known: walk-push, push-bisect, footsteps, kick, kick-long, kick-aim, "
                            "kick-distance, "
                            "dribble, moving-ball)"));
 }
@@ -302,4 +302,72 @@ TEST_CASE("a trial whose physics blows up is a failed record, and the batch goes
     CHECK_FALSE(r.metrics.at("mean_speed").has_value());
   }
   CHECK_THAT(summary_tables(records), Contains("2 trials ended when the physics blew up"));
+}
+
+TEST_CASE("footsteps draws bounded plans and judges every step against the tolerance", "[engine]") {
+  // Four steps from 5 s; lengths wander by up to 0.1 m a step within [0.3, 0.45].
+  const auto ranges = [](const std::string& tolerance) {
+    return RangesFile::parse(R"({"schema": "soccerbiped.eval-ranges/1", "footsteps": {
+      "duration": 8.5, "steps": 4, "length": [0.3, 0.45], "length_change": [-0.1, 0.1],
+      "width": [0.2, 0.2], "width_change": [0, 0], "tolerance": )" + tolerance + "}}",
+                             "r.json");
+  };
+  const FamilyDef& family = find_family("footsteps");
+  BatchPlan plan;
+  plan.family = &family;
+  plan.backends = {builtin_backends().names().front()};
+  plan.trials = 2;
+  plan.jobs = 2;
+  plan.trial = family.configure(ranges("1.0").section("footsteps"), {});
+  const std::vector<TrialRecord> loose = run_batch(plan, builtin_backends());
+  plan.trial = family.configure(ranges("0.0001").section("footsteps"), {});
+  const std::vector<TrialRecord> tight = run_batch(plan, builtin_backends());
+  REQUIRE(loose.size() == 2);
+  REQUIRE(tight.size() == 2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const TrialRecord& r = loose[i];
+    INFO("trial " << i);
+    CHECK_FALSE(r.fell);
+    REQUIRE(r.params["plan"].size() == 4);
+    double previous = 0.385;
+    for (const auto& step : r.params["plan"]) {
+      const double length = step[0].get<double>();
+      CHECK(length >= 0.3);
+      CHECK(length <= 0.45);
+      CHECK(std::abs(length - previous) <= 0.1 + 1e-12);
+      CHECK(step[1].get<double>() == 0.2);
+      previous = length;
+    }
+    REQUIRE(r.details["misses"].size() == 4);
+    double largest = 0.0;
+    for (const auto& m : r.details["misses"]) largest = std::max(largest, m.get<double>());
+    CHECK(*r.metrics.at("largest_miss_cm") == Approx(100.0 * largest));
+    CHECK(r.success);  // every miss is under a metre
+    CHECK_FALSE(tight[i].success);  // no landing is within 0.1 mm
+    CHECK(*tight[i].metrics.at("within_tolerance_pct") == 0.0);
+    CHECK(tight[i].params == r.params);  // the tolerance draws nothing
+    // The replay asks for the same four steps.
+    std::size_t n = 0;
+    for (std::size_t at = r.replay.find("--footstep "); at != std::string::npos; at = r.replay.find("--footstep ", at + 1))
+      ++n;
+    CHECK(n == 4);
+  }
+  CHECK(loose[0].params != loose[1].params);
+  CHECK_THAT(summary_tables(loose), Contains("Landing miss over all requested steps"));
+}
+
+TEST_CASE("footsteps rejects a fractional step count and a run too short for its steps") {
+  const auto configure = [](const std::string& section) {
+    const RangesFile f = RangesFile::parse(
+        R"({"schema": "soccerbiped.eval-ranges/1", "footsteps": {"length": [0.2, 0.55], "length_change": [-0.08, 0.08],
+            "width": [0.2, 0.2], "width_change": [0, 0], "tolerance": 0.03, )" +
+            section + "}}",
+        "r.json");
+    find_family("footsteps").configure(f.section("footsteps"), {});
+  };
+  CHECK_NOTHROW(configure(R"("duration": 20, "steps": 20)"));
+  CHECK_THROWS_WITH(configure(R"("duration": 20, "steps": 2.5)"),
+                    Equals("r.json: /footsteps/steps: must be a whole number in [1, 200], got 2.5"));
+  CHECK_THROWS_WITH(configure(R"("duration": 10, "steps": 20)"),
+                    Equals("r.json: /footsteps/duration: 10 s is too short for 20 steps (at least 20 s)"));
 }

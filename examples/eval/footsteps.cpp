@@ -1,0 +1,153 @@
+// footsteps: the default walk asked for a run of footsteps whose length and
+// width wander from the walk's own step (a bounded random walk per step), so
+// the landing accuracy of WalkCommand::footstep_C is measured over many plans.
+// Success = no fall and every requested step landed within the tolerance.
+// The detail table pools the steps: the distribution of the landing miss.
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "families.hpp"
+#include "soccerbiped/data_error.hpp"
+#include "soccerbiped/walk_scenario.hpp"
+
+namespace soccerbiped::eval {
+namespace {
+
+// The walk's own step at its default speed, where each plan starts [m].
+constexpr double kNaturalLength = 0.385;
+constexpr double kNaturalWidth = 0.2;
+constexpr int kMaxSteps = 200;
+
+struct FootstepRanges {
+  double duration = 0.0;
+  int steps = 0;
+  Range length, length_change, width, width_change;
+  double tolerance = 0.0;  // [m]
+};
+
+TrialResult run_trial(const FootstepRanges& g, const TrialInput& in) {
+  // The draw order is part of the reproducibility contract: never reorder.
+  WalkScenario s;
+  s.name = "footsteps";
+  s.backend = in.backend;
+  s.duration = g.duration;
+  s.seed = in.seed;
+  s.blow_up_is_error = false;  // a blown-up trial is recorded as a failure; the batch goes on
+  double length = std::clamp(kNaturalLength, g.length.lower, g.length.upper);
+  double width = std::clamp(kNaturalWidth, g.width.lower, g.width.upper);
+  for (int k = 0; k < g.steps; ++k) {
+    length = std::clamp(length + in.rng->uniform(g.length_change.lower, g.length_change.upper), g.length.lower,
+                        g.length.upper);
+    width = std::clamp(width + in.rng->uniform(g.width_change.lower, g.width_change.upper), g.width.lower,
+                       g.width.upper);
+    s.footstep_plan.emplace_back(length, width);
+  }
+  const ScenarioReport r = run_walk_scenario(s, *in.backends);
+
+  std::vector<double> misses;  // [m], in plan order
+  for (const Footstep& f : r.footsteps)
+    if (f.target_W) misses.push_back((f.p_W - *f.target_W).head<2>().norm());
+  const bool all_landed = static_cast<int>(misses.size()) == g.steps;
+
+  TrialResult out;
+  nlohmann::json plan = nlohmann::json::array();
+  for (const Eigen::Vector2d& f : s.footstep_plan) plan.push_back({f.x(), f.y()});
+  out.params = {{"duration", g.duration}, {"plan", plan}};
+  out.fell = r.fell;
+  std::vector<double> sorted = misses;
+  std::sort(sorted.begin(), sorted.end());
+  const bool counted = all_landed && !r.fell && !r.simulation_error;
+  const auto if_counted = [&](double v) { return counted ? std::optional<double>(v) : std::nullopt; };
+  out.success = counted && sorted.back() <= g.tolerance;
+  if (!sorted.empty()) {
+    out.metrics["median_miss_cm"] = if_counted(100.0 * sorted[sorted.size() / 2]);
+    out.metrics["largest_miss_cm"] = if_counted(100.0 * sorted.back());
+  } else {
+    out.metrics["median_miss_cm"] = out.metrics["largest_miss_cm"] = std::nullopt;
+  }
+  const auto within = std::count_if(misses.begin(), misses.end(), [&](double m) { return m <= g.tolerance; });
+  out.metrics["within_tolerance_pct"] =
+      if_counted(misses.empty() ? 0.0 : 100.0 * static_cast<double>(within) / static_cast<double>(misses.size()));
+  out.details = {{"misses", misses}, {"tolerance", g.tolerance}};
+  out.sim_time = r.sim_time;
+  out.wall_time = r.wall_time;
+  out.report_json = report_to_json(r);
+  // fmt's "{}" prints the shortest text that reads back as the same double.
+  out.replay = fmt::format("soccerbiped-walk --backend {} --duration {} --seed {}", in.backend, g.duration, in.seed);
+  for (const Eigen::Vector2d& f : s.footstep_plan) out.replay += fmt::format(" --footstep {},{}", f.x(), f.y());
+  return out;
+}
+
+TrialFn configure(const RangesSection& s, const RunSettings& settings) {
+  s.allow_only({"duration", "steps", "length", "length_change", "width", "width_change", "tolerance"});
+  FootstepRanges g;
+  g.duration = settings.duration ? *settings.duration : s.positive("duration");
+  const double steps = s.number("steps");
+  if (steps != std::floor(steps) || steps < 1 || steps > kMaxSteps)
+    s.fail("steps", fmt::format("must be a whole number in [1, {}], got {}", kMaxSteps, steps));
+  g.steps = static_cast<int>(steps);
+  // The bounds of what soccerbiped-walk --footstep accepts.
+  g.length = s.range("length", -0.3, 0.8);
+  g.width = s.range("width", 0.05, 0.5);
+  g.length_change = s.range("length_change", -0.5, 0.5);
+  g.width_change = s.range("width_change", -0.3, 0.3);
+  g.tolerance = s.positive("tolerance");
+  // Steps start after 5 s (WalkScenario::footstep_plan_start) and take 0.45-0.7 s.
+  const double needed = 5.0 + 0.75 * g.steps;
+  if (g.duration < needed) {
+    const std::string reason = fmt::format("{} s is too short for {} steps (at least {} s)", g.duration, g.steps, needed);
+    if (settings.duration) throw DataError("--duration", "", reason);
+    s.fail("duration", reason);
+  }
+  return [g](const TrialInput& in) { return run_trial(g, in); };
+}
+
+// The pooled misses per engine: quantiles and the share within fixed bounds.
+std::string miss_distribution(const std::vector<const TrialRecord*>& records) {
+  std::vector<std::pair<std::string, std::vector<double>>> by_engine;  // in record order
+  for (const TrialRecord* r : records) {
+    if (!r->details.is_object() || !r->details.contains("misses")) continue;
+    auto it = std::find_if(by_engine.begin(), by_engine.end(), [&](const auto& e) { return e.first == r->backend; });
+    if (it == by_engine.end()) it = by_engine.insert(by_engine.end(), {r->backend, {}});
+    for (const auto& m : r->details["misses"]) it->second.push_back(m.get<double>());
+  }
+  std::string md =
+      "Landing miss over all requested steps:\n\n"
+      "| engine | steps | median [cm] | 90% [cm] | largest [cm] | ≤ 1 cm | ≤ 2 cm | ≤ 3 cm | ≤ 5 cm |\n"
+      "|---|---|---|---|---|---|---|---|---|\n";
+  for (auto& [engine, v] : by_engine) {
+    if (v.empty()) continue;
+    std::sort(v.begin(), v.end());
+    const auto q = [&](double p) { return 100.0 * v[std::min(v.size() - 1, static_cast<std::size_t>(p * v.size()))]; };
+    const auto share = [&](double bound) {
+      const auto n = std::upper_bound(v.begin(), v.end(), bound) - v.begin();
+      return fmt::format("{:.0f}%", 100.0 * static_cast<double>(n) / static_cast<double>(v.size()));
+    };
+    md += fmt::format("| {} | {} | {:.1f} | {:.1f} | {:.1f} | {} | {} | {} | {} |\n", engine, v.size(), q(0.5), q(0.9),
+                      100.0 * v.back(), share(0.01), share(0.02), share(0.03), share(0.05));
+  }
+  return md;
+}
+
+}  // namespace
+
+FamilyDef footsteps_family() {
+  FamilyDef f;
+  f.name = "footsteps";
+  f.summary =
+      "the default walk asked for a run of footsteps whose length and width wander per step; success = no fall "
+      "and every step landed within the tolerance";
+  f.metrics = {{"median_miss_cm", "median miss [cm]", 1},
+               {"largest_miss_cm", "largest miss [cm]", 1},
+               {"within_tolerance_pct", "within tolerance [%]", 0}};
+  f.configure = configure;
+  f.detail_tables = miss_distribution;
+  return f;
+}
+
+}  // namespace soccerbiped::eval
