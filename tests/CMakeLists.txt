@@ -209,4 +209,7 @@ if(TARGET soccerbiped-view)
   endif()
 
 endif()
+if(SOCCERBIPED_BUILD_EXAMPLES)
+  add_subdirectory(golden)
+endif()
 add_subdirectory(benchmarks)
