@@ -64,6 +64,9 @@ target_link_libraries(soccerbiped_builtin_backends INTERFACE SoccerBiped::core
   $<$<BOOL:${SOCCERBIPED_WITH_ODE}>:SoccerBiped::ode>
   $<$<BOOL:${SOCCERBIPED_WITH_BULLET}>:SoccerBiped::bullet>)
 
+if(SOCCERBIPED_BUILD_EXAMPLES OR SOCCERBIPED_BUILD_TESTS)
+  add_subdirectory(examples/support)
+endif()
 if(SOCCERBIPED_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

@@ -4,7 +4,8 @@ find_package(CLI11 REQUIRED)
 
 add_library(soccerbiped_example_common STATIC common/example_cli.cpp)
 target_include_directories(soccerbiped_example_common PUBLIC common)
-target_link_libraries(soccerbiped_example_common PUBLIC soccerbiped_builtin_backends CLI11::CLI11 PRIVATE fmt::fmt)
+target_link_libraries(soccerbiped_example_common PUBLIC soccerbiped_builtin_backends soccerbiped_program_support CLI11::CLI11
+  PRIVATE fmt::fmt)
 
 add_executable(soccerbiped-walk walk/main.cpp)
 target_link_libraries(soccerbiped-walk PRIVATE soccerbiped_example_common)
@@ -49,7 +50,7 @@ add_library(soccerbiped_eval STATIC
   eval/walk_push.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_eval_ranges.cpp)
 target_include_directories(soccerbiped_eval PUBLIC eval)
-target_link_libraries(soccerbiped_eval PUBLIC SoccerBiped::core nlohmann_json::nlohmann_json Threads::Threads
+target_link_libraries(soccerbiped_eval PUBLIC SoccerBiped::core soccerbiped_program_support nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE fmt::fmt)
 target_compile_options(soccerbiped_eval PRIVATE -Wall -Wextra -Wpedantic)
 

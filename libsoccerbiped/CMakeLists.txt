@@ -17,37 +17,34 @@ sb_embed(controllers/dribble.json kDribbleJson)
 sb_embed(controllers/kick.json kKickJson)
 
 add_library(soccerbiped_core
-  src/backend_registry.cpp
-  src/ball.cpp
-  src/aim_window.cpp
-  src/ball_approach.cpp
-  src/ball_impact.cpp
-  src/ball_prediction.cpp
-  src/character_loader.cpp
-  src/character_model.cpp
-  src/character_state.cpp
-  src/cli_values.cpp
-  src/curve.cpp
-  src/data_error.cpp
-  src/fall_detector.cpp
-  src/goal.cpp
-  src/feedback_error_learning.cpp
-  src/json_reader.cpp
-  src/kick_step.cpp
-  src/heading.cpp
-  src/kinematics.cpp
-  src/leg_ik.cpp
-  src/pd_servo.cpp
-  src/run_plot.cpp
-  src/scenario_run.cpp
-  src/soccer_controller_loader.cpp
-  src/soccer_task.cpp
-  src/strike_aim.cpp
-  src/statistics.cpp
-  src/walk_controller.cpp
-  src/walk_controller_loader.cpp
-  src/walk_scenario.cpp
-  src/world_config.cpp
+  src/model/ball.cpp
+  src/model/character_loader.cpp
+  src/model/character_model.cpp
+  src/model/character_state.cpp
+  src/model/data_error.cpp
+  src/model/heading.cpp
+  src/model/json_reader.cpp
+  src/model/kinematics.cpp
+  src/model/leg_ik.cpp
+  src/world/backend_registry.cpp
+  src/world/world_config.cpp
+  src/control/ball_impact.cpp
+  src/control/curve.cpp
+  src/control/feedback_error_learning.cpp
+  src/control/pd_servo.cpp
+  src/control/walk_controller.cpp
+  src/control/walk_controller_loader.cpp
+  src/soccer/aim_window.cpp
+  src/soccer/ball_approach.cpp
+  src/soccer/ball_prediction.cpp
+  src/soccer/goal.cpp
+  src/soccer/kick_step.cpp
+  src/soccer/soccer_controller_loader.cpp
+  src/soccer/soccer_task.cpp
+  src/soccer/strike_aim.cpp
+  src/sim/fall_detector.cpp
+  src/sim/scenario_run.cpp
+  src/sim/walk_scenario.cpp
   ${SB_EMBEDDED_SOURCES})
 add_library(SoccerBiped::core ALIAS soccerbiped_core)
 set_target_properties(soccerbiped_core PROPERTIES EXPORT_NAME core OUTPUT_NAME soccerbiped)
@@ -55,6 +52,7 @@ target_compile_features(soccerbiped_core PUBLIC cxx_std_17)
 target_include_directories(soccerbiped_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(soccerbiped_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(soccerbiped_core
   PUBLIC Eigen3::Eigen
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json)

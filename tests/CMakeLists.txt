@@ -20,7 +20,7 @@ add_executable(soccerbiped_unit_tests
   unit/test_run_plot.cpp
   unit/test_soccer.cpp
   unit/test_statistics.cpp)
-target_link_libraries(soccerbiped_unit_tests PRIVATE soccerbiped_test_main SoccerBiped::core
+target_link_libraries(soccerbiped_unit_tests PRIVATE soccerbiped_test_main SoccerBiped::core soccerbiped_program_support
   nlohmann_json::nlohmann_json)
 target_compile_definitions(soccerbiped_unit_tests PRIVATE
   SOCCERBIPED_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/libsoccerbiped/data")

@@ -8,12 +8,12 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "soccerbiped/character_loader.hpp"
-#include "soccerbiped/cli_values.hpp"
-#include "soccerbiped/data_error.hpp"
-#include "soccerbiped/run_plot.hpp"
-#include "soccerbiped/soccer_controller_loader.hpp"
-#include "soccerbiped/walk_controller_loader.hpp"
+#include "soccerbiped/model/character_loader.hpp"
+#include "soccerbiped_programs/cli_values.hpp"
+#include "soccerbiped/model/data_error.hpp"
+#include "soccerbiped_programs/run_plot.hpp"
+#include "soccerbiped/soccer/soccer_controller_loader.hpp"
+#include "soccerbiped/control/walk_controller_loader.hpp"
 #include "soccerbiped_builtin_backends.hpp"
 
 namespace soccerbiped::examples {

@@ -7,7 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "soccerbiped/walk_scenario.hpp"
+#include "soccerbiped/sim/walk_scenario.hpp"
 
 namespace soccerbiped::examples {
 

@@ -2,7 +2,7 @@
 #include <cstdio>
 #include <exception>
 
-#include "soccerbiped/data_error.hpp"
+#include "soccerbiped/model/data_error.hpp"
 
 namespace soccerbiped::examples {
 

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "family.hpp"
-#include "soccerbiped/backend_registry.hpp"
+#include "soccerbiped/world/backend_registry.hpp"
 #include "trial_record.hpp"
 
 namespace soccerbiped::eval {

@@ -1,6 +1,6 @@
 #include "families.hpp"
 
-#include "soccerbiped/data_error.hpp"
+#include "soccerbiped/model/data_error.hpp"
 
 namespace soccerbiped::eval {
 

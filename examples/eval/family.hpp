@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ranges.hpp"
-#include "soccerbiped/backend_registry.hpp"
+#include "soccerbiped/world/backend_registry.hpp"
 #include "trial_record.hpp"
 #include "trial_seed.hpp"
 

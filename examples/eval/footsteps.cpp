@@ -12,8 +12,8 @@
 #include <fmt/format.h>
 
 #include "families.hpp"
-#include "soccerbiped/data_error.hpp"
-#include "soccerbiped/walk_scenario.hpp"
+#include "soccerbiped/model/data_error.hpp"
+#include "soccerbiped/sim/walk_scenario.hpp"
 
 namespace soccerbiped::eval {
 namespace {

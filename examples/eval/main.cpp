@@ -23,8 +23,8 @@
 #include "families.hpp"
 #include "progress.hpp"
 #include "ranges.hpp"
-#include "soccerbiped/cli_values.hpp"
-#include "soccerbiped/data_error.hpp"
+#include "soccerbiped_programs/cli_values.hpp"
+#include "soccerbiped/model/data_error.hpp"
 #include "soccerbiped_builtin_backends.hpp"
 #include "summary.hpp"
 

@@ -11,7 +11,7 @@
 
 #include "families.hpp"
 #include "pushed_walk.hpp"
-#include "soccerbiped/data_error.hpp"
+#include "soccerbiped/model/data_error.hpp"
 #include "summary.hpp"
 
 namespace soccerbiped::eval {

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string>
 
-#include "soccerbiped/backend_registry.hpp"
-#include "soccerbiped/walk_scenario.hpp"
+#include "soccerbiped/world/backend_registry.hpp"
+#include "soccerbiped/sim/walk_scenario.hpp"
 
 namespace soccerbiped::eval {
 

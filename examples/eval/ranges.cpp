@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "soccerbiped/data_error.hpp"
+#include "soccerbiped/model/data_error.hpp"
 
 namespace soccerbiped {
 extern const char* const kEvalRangesJson;  // generated from ranges.json

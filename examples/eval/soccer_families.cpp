@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 
 #include "families.hpp"
-#include "soccerbiped/walk_scenario.hpp"
+#include "soccerbiped/sim/walk_scenario.hpp"
 
 namespace soccerbiped::eval {
 namespace {

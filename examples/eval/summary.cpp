@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "families.hpp"
-#include "soccerbiped/statistics.hpp"
+#include "soccerbiped_programs/statistics.hpp"
 
 namespace soccerbiped::eval {
 

@@ -10,8 +10,8 @@
 
 #include "families.hpp"
 #include "pushed_walk.hpp"
-#include "soccerbiped/data_error.hpp"
-#include "soccerbiped/walk_scenario.hpp"
+#include "soccerbiped/model/data_error.hpp"
+#include "soccerbiped/sim/walk_scenario.hpp"
 #include "summary.hpp"
 
 namespace soccerbiped::eval {

@@ -10,8 +10,8 @@
 
 #include "example_cli.hpp"
 #include "gl_window.hpp"
-#include "soccerbiped/cli_values.hpp"
-#include "soccerbiped/data_error.hpp"
+#include "soccerbiped_programs/cli_values.hpp"
+#include "soccerbiped/model/data_error.hpp"
 #include "soccerbiped_builtin_backends.hpp"
 #include "viewer_app.hpp"
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "scene.hpp"
-#include "soccerbiped/character_model.hpp"
+#include "soccerbiped/model/character_model.hpp"
 #include "view_camera.hpp"
 
 namespace soccerbiped::viewer {

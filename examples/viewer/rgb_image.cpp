@@ -5,7 +5,7 @@
 
 #include <png.h>
 
-#include "soccerbiped/data_error.hpp"
+#include "soccerbiped/model/data_error.hpp"
 
 namespace soccerbiped::viewer {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "soccerbiped/heading.hpp"
+#include "soccerbiped/model/heading.hpp"
 
 namespace soccerbiped::viewer {
 namespace {

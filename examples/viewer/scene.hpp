@@ -12,9 +12,9 @@
 #include <Eigen/Geometry>
 
 #include "palette.hpp"
-#include "soccerbiped/goal.hpp"
-#include "soccerbiped/kinematics.hpp"
-#include "soccerbiped/scenario_run.hpp"
+#include "soccerbiped/soccer/goal.hpp"
+#include "soccerbiped/model/kinematics.hpp"
+#include "soccerbiped/sim/scenario_run.hpp"
 #include "trace_replay.hpp"
 
 namespace soccerbiped::viewer {

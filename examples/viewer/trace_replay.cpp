@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include "soccerbiped/data_error.hpp"
+#include "soccerbiped/model/data_error.hpp"
 
 namespace soccerbiped::viewer {
 namespace {

@@ -15,10 +15,10 @@
 #include "gl_window.hpp"
 #include "renderer.hpp"
 #include "scene.hpp"
-#include "soccerbiped/character_loader.hpp"
-#include "soccerbiped/data_error.hpp"
-#include "soccerbiped/heading.hpp"
-#include "soccerbiped/scenario_run.hpp"
+#include "soccerbiped/model/character_loader.hpp"
+#include "soccerbiped/model/data_error.hpp"
+#include "soccerbiped/model/heading.hpp"
+#include "soccerbiped/sim/scenario_run.hpp"
 
 namespace soccerbiped::viewer {
 

@@ -7,8 +7,8 @@
 #include <optional>
 #include <string>
 
-#include "soccerbiped/backend_registry.hpp"
-#include "soccerbiped/walk_scenario.hpp"
+#include "soccerbiped/world/backend_registry.hpp"
+#include "soccerbiped/sim/walk_scenario.hpp"
 #include "trace_replay.hpp"
 #include "view_camera.hpp"
 

@@ -14,11 +14,11 @@
 
 #include <benchmark/benchmark.h>
 
-#include "soccerbiped/character_loader.hpp"
-#include "soccerbiped/fall_detector.hpp"
-#include "soccerbiped/walk_controller.hpp"
-#include "soccerbiped/walk_controller_loader.hpp"
-#include "soccerbiped/walk_scenario.hpp"
+#include "soccerbiped/model/character_loader.hpp"
+#include "soccerbiped/sim/fall_detector.hpp"
+#include "soccerbiped/control/walk_controller.hpp"
+#include "soccerbiped/control/walk_controller_loader.hpp"
+#include "soccerbiped/sim/walk_scenario.hpp"
 #include "soccerbiped_builtin_backends.hpp"
 
 using namespace soccerbiped;

@@ -7,7 +7,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "soccerbiped/ball.hpp"
+#include "soccerbiped/model/ball.hpp"
 #include "test_backends.hpp"
 
 using namespace soccerbiped;

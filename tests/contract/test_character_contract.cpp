@@ -7,8 +7,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "soccerbiped/character_loader.hpp"
-#include "soccerbiped/kinematics.hpp"
+#include "soccerbiped/model/character_loader.hpp"
+#include "soccerbiped/model/kinematics.hpp"
 #include "test_backends.hpp"
 #include "test_models.hpp"
 

@@ -13,7 +13,7 @@
 #include "batch.hpp"
 #include "families.hpp"
 #include "ranges.hpp"
-#include "soccerbiped/data_error.hpp"
+#include "soccerbiped/model/data_error.hpp"
 #include "soccerbiped_builtin_backends.hpp"
 #include "summary.hpp"
 #include "trial_record.hpp"

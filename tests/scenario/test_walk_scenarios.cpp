@@ -7,12 +7,12 @@
 
 #include <catch2/catch.hpp>
 
-#include "soccerbiped/character_loader.hpp"
-#include "soccerbiped/data_error.hpp"
-#include "soccerbiped/heading.hpp"
-#include "soccerbiped/scenario_run.hpp"
-#include "soccerbiped/walk_controller_loader.hpp"
-#include "soccerbiped/walk_scenario.hpp"
+#include "soccerbiped/model/character_loader.hpp"
+#include "soccerbiped/model/data_error.hpp"
+#include "soccerbiped/model/heading.hpp"
+#include "soccerbiped/sim/scenario_run.hpp"
+#include "soccerbiped/control/walk_controller_loader.hpp"
+#include "soccerbiped/sim/walk_scenario.hpp"
 #include "test_backends.hpp"
 
 using namespace soccerbiped;

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "soccerbiped/backend_registry.hpp"
+#include "soccerbiped/world/backend_registry.hpp"
 
 namespace soccerbiped::testing {
 

@@ -1,7 +1,7 @@
 #include "test_models.hpp"
 
-#include "soccerbiped/character_loader.hpp"
-#include "soccerbiped/kinematics.hpp"
+#include "soccerbiped/model/character_loader.hpp"
+#include "soccerbiped/model/kinematics.hpp"
 
 namespace soccerbiped::testing {
 

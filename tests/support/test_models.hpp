@@ -3,10 +3,10 @@
 
 #include <vector>
 
-#include "soccerbiped/character_model.hpp"
-#include "soccerbiped/character_state.hpp"
-#include "soccerbiped/pd_servo.hpp"
-#include "soccerbiped/world.hpp"
+#include "soccerbiped/model/character_model.hpp"
+#include "soccerbiped/model/character_state.hpp"
+#include "soccerbiped/control/pd_servo.hpp"
+#include "soccerbiped/world/world.hpp"
 
 namespace soccerbiped::testing {
 

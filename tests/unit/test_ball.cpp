@@ -2,7 +2,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "soccerbiped/ball.hpp"
+#include "soccerbiped/model/ball.hpp"
 
 using namespace soccerbiped;
 

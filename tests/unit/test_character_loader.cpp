@@ -3,8 +3,8 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
-#include "soccerbiped/character_loader.hpp"
-#include "soccerbiped/data_error.hpp"
+#include "soccerbiped/model/character_loader.hpp"
+#include "soccerbiped/model/data_error.hpp"
 
 using soccerbiped::CharacterModel;
 using soccerbiped::DataError;

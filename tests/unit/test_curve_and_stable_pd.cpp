@@ -4,8 +4,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "soccerbiped/curve.hpp"
-#include "soccerbiped/pd_servo.hpp"
+#include "soccerbiped/control/curve.hpp"
+#include "soccerbiped/control/pd_servo.hpp"
 
 using namespace soccerbiped;
 

@@ -6,10 +6,10 @@
 
 #include <catch2/catch.hpp>
 
-#include "soccerbiped/character_loader.hpp"
-#include "soccerbiped/character_state.hpp"
-#include "soccerbiped/fall_detector.hpp"
-#include "soccerbiped/kinematics.hpp"
+#include "soccerbiped/model/character_loader.hpp"
+#include "soccerbiped/model/character_state.hpp"
+#include "soccerbiped/sim/fall_detector.hpp"
+#include "soccerbiped/model/kinematics.hpp"
 
 using namespace soccerbiped;
 

@@ -7,12 +7,12 @@
 
 #include <catch2/catch.hpp>
 
-#include "soccerbiped/ball_impact.hpp"
-#include "soccerbiped/character_loader.hpp"
-#include "soccerbiped/data_error.hpp"
-#include "soccerbiped/feedback_error_learning.hpp"
-#include "soccerbiped/walk_controller.hpp"
-#include "soccerbiped/walk_controller_loader.hpp"
+#include "soccerbiped/control/ball_impact.hpp"
+#include "soccerbiped/model/character_loader.hpp"
+#include "soccerbiped/model/data_error.hpp"
+#include "soccerbiped/control/feedback_error_learning.hpp"
+#include "soccerbiped/control/walk_controller.hpp"
+#include "soccerbiped/control/walk_controller_loader.hpp"
 
 using namespace soccerbiped;
 

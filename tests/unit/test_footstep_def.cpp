@@ -4,9 +4,9 @@
 
 #include <catch2/catch.hpp>
 
-#include "soccerbiped/character_loader.hpp"
-#include "soccerbiped/data_error.hpp"
-#include "soccerbiped/walk_controller_loader.hpp"
+#include "soccerbiped/model/character_loader.hpp"
+#include "soccerbiped/model/data_error.hpp"
+#include "soccerbiped/control/walk_controller_loader.hpp"
 
 using namespace soccerbiped;
 

@@ -2,9 +2,9 @@
 
 #include <catch2/catch.hpp>
 
-#include "soccerbiped/character_loader.hpp"
-#include "soccerbiped/character_state.hpp"
-#include "soccerbiped/kinematics.hpp"
+#include "soccerbiped/model/character_loader.hpp"
+#include "soccerbiped/model/character_state.hpp"
+#include "soccerbiped/model/kinematics.hpp"
 
 using namespace soccerbiped;
 

@@ -2,8 +2,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "soccerbiped/character_loader.hpp"
-#include "soccerbiped/leg_ik.hpp"
+#include "soccerbiped/model/character_loader.hpp"
+#include "soccerbiped/model/leg_ik.hpp"
 
 using namespace soccerbiped;
 

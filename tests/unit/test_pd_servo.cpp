@@ -4,7 +4,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "soccerbiped/pd_servo.hpp"
+#include "soccerbiped/control/pd_servo.hpp"
 
 using namespace soccerbiped;
 using Eigen::AngleAxisd;

@@ -5,9 +5,9 @@
 
 #include <catch2/catch.hpp>
 
-#include "soccerbiped/backend_registry.hpp"
-#include "soccerbiped/data_error.hpp"
-#include "soccerbiped/scenario_run.hpp"
+#include "soccerbiped/world/backend_registry.hpp"
+#include "soccerbiped/model/data_error.hpp"
+#include "soccerbiped/sim/scenario_run.hpp"
 
 using namespace soccerbiped;
 using Catch::Matchers::Equals;

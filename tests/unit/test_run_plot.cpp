@@ -2,7 +2,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "soccerbiped/run_plot.hpp"
+#include "soccerbiped_programs/run_plot.hpp"
 
 using namespace soccerbiped;
 using Catch::Matchers::Contains;

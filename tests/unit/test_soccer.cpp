@@ -6,14 +6,14 @@
 
 #include <catch2/catch.hpp>
 
-#include "soccerbiped/aim_window.hpp"
-#include "soccerbiped/ball_approach.hpp"
-#include "soccerbiped/ball_prediction.hpp"
-#include "soccerbiped/data_error.hpp"
-#include "soccerbiped/goal.hpp"
-#include "soccerbiped/kick_step.hpp"
-#include "soccerbiped/soccer_controller_loader.hpp"
-#include "soccerbiped/strike_aim.hpp"
+#include "soccerbiped/soccer/aim_window.hpp"
+#include "soccerbiped/soccer/ball_approach.hpp"
+#include "soccerbiped/soccer/ball_prediction.hpp"
+#include "soccerbiped/model/data_error.hpp"
+#include "soccerbiped/soccer/goal.hpp"
+#include "soccerbiped/soccer/kick_step.hpp"
+#include "soccerbiped/soccer/soccer_controller_loader.hpp"
+#include "soccerbiped/soccer/strike_aim.hpp"
 
 using namespace soccerbiped;
 using Catch::Matchers::Contains;

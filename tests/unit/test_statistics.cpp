@@ -17,7 +17,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "soccerbiped/statistics.hpp"
+#include "soccerbiped_programs/statistics.hpp"
 
 using namespace soccerbiped;
 

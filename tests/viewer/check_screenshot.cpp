@@ -19,7 +19,7 @@
 #include "palette.hpp"
 #include "rgb_image.hpp"
 #include "scene.hpp"
-#include "soccerbiped/cli_values.hpp"
+#include "soccerbiped_programs/cli_values.hpp"
 #include "soccerbiped_builtin_backends.hpp"
 #include "view_camera.hpp"
 

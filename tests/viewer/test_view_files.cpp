@@ -6,7 +6,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "soccerbiped/data_error.hpp"
+#include "soccerbiped/model/data_error.hpp"
 #include "trace_replay.hpp"
 #include "view_camera.hpp"
 

@@ -19,8 +19,8 @@
 #include <BulletDynamics/Featherstone/btMultiBodySphericalJointLimit.h>
 #include <fmt/format.h>
 
-#include "soccerbiped/data_error.hpp"
-#include "soccerbiped/kinematics.hpp"
+#include "soccerbiped/model/data_error.hpp"
+#include "soccerbiped/model/kinematics.hpp"
 
 namespace soccerbiped::bullet {
 namespace {

@@ -17,8 +17,8 @@
 #include <fmt/format.h>
 #include <ode/ode.h>
 
-#include "soccerbiped/data_error.hpp"
-#include "soccerbiped/kinematics.hpp"
+#include "soccerbiped/model/data_error.hpp"
+#include "soccerbiped/model/kinematics.hpp"
 
 namespace soccerbiped::ode {
 namespace {

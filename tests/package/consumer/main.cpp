@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include <soccerbiped/backend_registry.hpp>
-#include <soccerbiped/character_loader.hpp>
+#include <soccerbiped/world/backend_registry.hpp>
+#include <soccerbiped/model/character_loader.hpp>
 #ifdef CONSUMER_HAS_ODE
 #include <soccerbiped/ode/ode_backend.hpp>
 #endif

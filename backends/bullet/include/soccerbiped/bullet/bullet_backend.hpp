@@ -14,8 +14,8 @@
 
 #include <memory>
 
-#include "soccerbiped/backend_registry.hpp"
-#include "soccerbiped/world.hpp"
+#include "soccerbiped/world/backend_registry.hpp"
+#include "soccerbiped/world/world.hpp"
 
 namespace soccerbiped::bullet {
 

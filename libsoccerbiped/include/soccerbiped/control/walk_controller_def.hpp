@@ -1,0 +1,159 @@
+#pragma once
+/// @file
+/// The data of a SIMBICON walk controller (schema "soccerbiped.controller/1"):
+/// gait states with target trajectories, PD gains, balance feedback, speed and
+/// heading steering, feedback error learning. Load with
+/// `load_walk_controller_file`; the runtime is `WalkController`.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "soccerbiped/control/curve.hpp"
+#include "soccerbiped/control/pd_servo.hpp"
+
+namespace soccerbiped {
+
+enum class Side { kLeft = 0, kRight = 1 };
+inline Side other(Side s) { return s == Side::kLeft ? Side::kRight : Side::kLeft; }
+
+/// Linear balance feedback on one trajectory component:
+///   Δθ = cd·clamp(d·a) + cv·clamp((v − v_des)·a)
+/// with d = COM − stance ankle and v the COM velocity, both in the character
+/// frame, and a the sagittal (x) or coronal (y) axis of that frame.
+struct BalanceFeedbackDef {
+  enum class Plane { kNone, kSagittal, kCoronal };
+  Plane plane = Plane::kNone;
+  double cd = 0.0;  ///< [rad/m]
+  double cv = 0.0;  ///< [rad·s/m]
+  bool relative_to_desired_velocity = true;  ///< use v − v_des (else v)
+  double d_limit = 1e3;  ///< |d·a| clamp [m]
+  double v_limit = 1e3;  ///< |v·a| clamp [m/s]
+};
+
+/// One rotation of a joint target: angle(φ) about `axis`.
+struct ComponentDef {
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitY();  ///< unit, in the trajectory's frame
+  CatmullRomCurve angle;                            ///< base angle over phase [rad]
+  bool mirror = false;  ///< negate the base angle in right stance (lateral and yaw components)
+  BalanceFeedbackDef feedback;
+};
+
+/// Target orientation of one joint over a state: the product of its components.
+struct TrajectoryDef {
+  enum class Frame {
+    kParent,     ///< R_PC_des, relative to the parent body
+    kCharacter,  ///< the child's orientation in the character (heading) frame
+  };
+  /// Joint name, or SWING_<name> / STANCE_<name> resolved per stance to
+  /// l<name> / r<name>, or "root" for the virtual torso (pelvis) target in the
+  /// heading frame.
+  std::string joint;
+  Frame frame = Frame::kParent;
+  std::vector<ComponentDef> components;
+  CatmullRomCurve strength;  ///< torque multiplier over phase (empty: 1)
+};
+
+struct GaitStateDef {
+  enum class Transition { kTime, kFootContact };
+  enum class StanceRule { kReverse, kSame, kLeft, kRight };
+  std::string name;
+  double duration = 0.5;   ///< nominal T [s]; phase φ grows by dt/T
+  Transition transition = Transition::kFootContact;
+  double min_phase = 0.5;  ///< foot contact only counts after this phase
+  int next = 0;            ///< index of the next state
+  StanceRule stance = StanceRule::kReverse;  ///< stance of the next state
+  std::vector<TrajectoryDef> trajectories;
+};
+
+struct JointGainsDef {
+  PdGains gains;
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();  ///< per child-frame axis
+};
+
+/// A point of the speed schedule: to walk at `speed`, use this step duration
+/// scale and desired velocity in the feedback.
+struct SpeedPoint {
+  double speed = 0.0;          ///< commanded forward speed [m/s]
+  double duration_scale = 1.0;  ///< multiplies every state's duration
+  double v_des = 0.0;          ///< feed-forward desired velocity in the sagittal feedback [m/s]
+};
+
+struct SteeringDef {
+  double default_speed = 0.9;            ///< [m/s]
+  std::vector<SpeedPoint> schedule;      ///< sorted by speed; interpolated
+  double speed_gain = 0.5;               ///< v_des correction per step per (m/s) of speed error
+  double speed_correction_limit = 0.5;   ///< |correction| bound [m/s]
+  /// Sideways: the same per-step correction, with its own gain and bound (a
+  /// lower gain keeps a changing sideways command from overshooting).
+  double lateral_gain = 0.5;
+  double lateral_correction_limit = 0.5;
+  double heading_rate = 1.0;             ///< max turn rate of the heading reference [rad/s]
+  double swing_frame_lead = 0.4;         ///< swing targets lead the pelvis heading by ≤ this [rad]
+};
+
+/// Commanded footsteps (WalkCommand::footstep_C). The balance-feedback swing is
+/// kept: a swing put on the request by leg IK lost balance within three steps.
+/// Length is bought with step time, T = (L − d₀ − lead)/v, from the COM's place
+/// d₀ and speed v at the step's start and where the foot lands ahead of the COM
+/// (learned per side from every step), less the model's error (low-passed over
+/// every step). The width is a per-step integrator on the swing-hip roll.
+struct FootstepDef {
+  double time_scale_min = 0.6;     ///< bounds on a step's time scale
+  double time_scale_max = 1.6;
+  double length_rate = 0.5;        ///< low-pass rate, per step, of the timing model's length error
+  double length_bias_limit = 0.2;  ///< [m]
+  /// Per step, of the width error, as a swing-hip roll (both sides alike: a
+  /// bias on one side only moves the COM sideways and the next step errs more).
+  double width_gain = 0.3;
+  double width_bias_limit = 0.15;  ///< [m]
+};
+
+struct FelDef {
+  bool enabled = false;
+  int bins = 100;        ///< phase bins per state (20..1000)
+  double rate = 0.1;     ///< α in τ_ff ← (1−α)·τ_ff + α·(τ_ff + τ_fb)
+  /// Also learn on the swing leg (while its foot is in the air). Off by
+  /// default: measured on both engines it destabilises the walk within 6–35 s.
+  bool learn_swing_leg = false;
+  /// A joint learns only if its horizontal kp is at least this multiple of the
+  /// gravity stiffness m·g·h of the bodies it holds up (h: their COM height
+  /// above the joint in the zero pose). Phase-indexed learning cannot steady
+  /// an inverted load that the servo barely holds: on this character the
+  /// spine diverged at ratios 1.05–1.47, held at 1.68, and at 2.1 held on both
+  /// engines but tracked worse on Bullet (0.31 rad against 0.26). 0 disables.
+  double min_gravity_ratio = 2.5;
+  /// Learn only while the pelvis heading is within this of the commanded one
+  /// [rad]. A turn's feedback is the turn's, not the phase's: learned into the
+  /// tables it came back as a yaw torque against the next turn, and the
+  /// dribble (which turns all the time) circled instead of scoring.
+  double max_heading_error = 0.2;
+  /// Ball-aware learning (seed §IV-A: FEL that knows the ball's proximity,
+  /// mass and contact force). Steps whose swing plays the ball
+  /// (WalkCommand::ball_step: a tap or a kick, chosen because the ball is near)
+  /// learn in tables of their own. For impact_window after a foot–ball contact
+  /// begins, the feedback is learned per unit of the contact's impulse
+  /// (∫ contact force dt = ball mass × its change of velocity) over the time
+  /// since it began, and played back scaled by the impulse of the contact at
+  /// hand: a heavier ball or a harder tap gets a proportionally larger torque.
+  bool ball_aware = false;
+  double impact_window = 0.3;  ///< [s]
+};
+
+struct WalkControllerDef {
+  std::string name;
+  std::string source;                    ///< the file it came from (for messages)
+  PdMode pd_mode = PdMode::kExplicit;
+  std::vector<JointGainsDef> joint_gains;  ///< model joint order
+  JointGainsDef root_gains{{3000.0, 300.0}, {1.0, 1.0, 0.2}};
+  std::vector<GaitStateDef> states;
+  int start_state = 0;
+  Side start_stance = Side::kLeft;
+  double contact_force = 20.0;           ///< swing foot + toes vertical force that counts as a touch-down [N]
+  SteeringDef steering;
+  FootstepDef footstep;
+  FelDef fel;
+};
+
+}  // namespace soccerbiped

@@ -1,0 +1,148 @@
+#pragma once
+/// @file
+/// The soccer skills' parameters as data (controllers/dribble.json and
+/// controllers/kick.json): ball approach, dribble and kick. Every field has
+/// the default below, so a file need only name what it changes.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "soccerbiped/control/pd_servo.hpp"
+
+namespace soccerbiped {
+
+/// Walking to a point behind the ball on the line ball → target, then along it.
+struct ApproachDef {
+  /// "line": reach the line behind the ball, then follow it side-stepping (the
+  /// kick's run-up). "pursuit": head for a point behind the ball that moves
+  /// farther back and out the more the walker is off the line (the dribble:
+  /// it keeps walking through the ball toward the goal).
+  std::string mode = "line";
+  double speed = 0.9;              ///< walking speed far from the ball [m/s]
+  double near_speed = 0.7;         ///< speed within near_distance of the ball [m/s]
+  double near_distance = 1.5;      ///< [m]
+  /// The COM path runs this far to the left of the ball's line (+ = left of
+  /// the direction of play) [m]: it puts the ball in one foot's lane.
+  double lane_offset = 0.05;
+  double behind_distance = 0.8;    ///< the approach point behind the ball [m]
+  double side_clearance = 0.7;     ///< how wide to pass a ball to get behind it [m]
+  /// Within this cross-track error [m] (plus 0.3 m per m of distance behind the
+  /// ball) the walker is on the line and corrects by side-stepping.
+  double on_line_tolerance = 0.35;
+  double lateral_gain = 1.5;       ///< sideways speed per metre of cross-track error [1/s]
+  double max_lateral_speed = 0.3;  ///< [m/s]
+  /// Sideways speed per m/s of cross-track velocity (damping) [1].
+  double lateral_damping = 0.6;
+  double heading_gain = 0.8;       ///< heading offset per metre of cross-track error [rad/m]
+  double max_heading_offset = 0.4; ///< [rad]
+  double intercept_speed = 0.8;    ///< walker speed assumed when predicting a rolling ball [m/s]
+  /// Turning first: the speed falls linearly from full at a heading error of
+  /// turn_slow.x() to turn_speed at turn_slow.y() [rad], so a walker facing
+  /// away turns near the spot instead of on a wide arc past the line.
+  Eigen::Vector2d turn_slow{1.2, 1.2};
+  double turn_speed = 0.3;         ///< [m/s]
+  /// Within this distance of the ball and off the lane by more than
+  /// stop_cross_error [m], walk on the spot, face along the line and side-step
+  /// (0: never): a walker that turns no tighter than ~1 m cannot loop round a ball at its feet.
+  double stop_distance = 0.0;
+  double stop_cross_error = 0.2;
+  double stop_lateral_speed = 0.5;  ///< [m/s]
+};
+
+/// Dribbling: walking through the ball along the line toward the goal.
+struct DribbleDef {
+  double speed = 0.9;              ///< [m/s]
+  /// A tap: the swing that meets the ball is shortened and its foot aimed
+  /// along the line. Armed at touch-down when the ball is this far ahead of
+  /// the new stance ankle [m] and within lateral_window of the swing foot's lane.
+  bool tap = true;
+  /// Taps are gentle kicks: the kick step of the "kick" section at this
+  /// strength, aimed at the goal, started with the kick's alignment gate and
+  /// stride adjustment. Off: taps only shorten and aim the walking swing.
+  bool kick_taps = true;
+  double tap_strength = 0.3;
+  Eigen::Vector2d tap_window{0.1, 0.4};
+  double tap_lateral_window = 0.12;  ///< [m]
+  double tap_duration_scale = 0.95;
+  /// The tap's lateral aim: swing hip roll per metre of toe-to-ball lateral error, and its limit [rad].
+  double tap_aim_gain = 3.0, tap_aim_limit = 0.12;
+  /// Swing hip and knee gains multiplied by this for boost_time after a touch.
+  double boost_scale = 1.3;
+  double boost_time = 0.1;         ///< [s]
+  /// Ball farther than this from the COM, or behind it: approach again [m].
+  double lost_distance = 1.2;
+  /// Aim anywhere in the goal mouth the walker lines up with (see
+  /// aim_window.hpp), keeping aim_margin [m] plus aim_angle_margin per metre
+  /// of distance clear of the posts. Off: always the mouth's centre.
+  bool aim_in_mouth = true;
+  double aim_margin = 0.5;
+  double aim_angle_margin = 0.15;
+  /// With the ball this close to the aim point in the goal [m], a tap is a
+  /// shot: a kick planned for the distance, as the kick skill's (0: never).
+  double finish_distance = 0.0;
+};
+
+/// A kick: a walking step reshaped into a strike.
+struct KickDef {
+  std::string leg = "right";       ///< "left", "right" or "auto" (the foot whose lane holds the ball)
+  double approach_speed = 0.6;     ///< speed over the last metres [m/s]
+  double slow_distance = 2.0;      ///< [m]
+  /// The kick step starts at a touch-down that leaves the ball this far ahead
+  /// of the new stance ankle [m], with the ball within lateral_window of the
+  /// kicking foot's lane.
+  Eigen::Vector2d window{0.12, 0.5};
+  double lateral_window = 0.15;    ///< [m]
+  double duration_scale = 0.8;     ///< the kick step is this much shorter
+  /// Swing hip flexion bump a·exp(−((φ−c)/w)²) (a < 0 flexes) and knee pre-flex bump.
+  double hip_bump = -0.8, hip_bump_phase = 0.6, hip_bump_width = 0.2;
+  double knee_bump = 0.8, knee_bump_phase = 0.45, knee_bump_width = 0.2;
+  double knee_snap_phase = 0.5;    ///< from here the knee target is capped at knee_snap_max
+  double knee_snap_max = 0.1;      ///< [rad]
+  std::vector<double> kick_knee_gains{450.0, 45.0};  ///< kp, kd during the strike
+  /// Coronal aim: hip roll per metre of foot-to-strike-point lateral error, and its limit.
+  double aim_gain = 4.0, aim_limit = 0.25;
+  /// Look-ahead of the aim [s]: the error aimed at is e + lead·de/dt, so the
+  /// hip's lag does not leave the toe overshooting or short at contact.
+  double aim_lead = 0.0;
+  /// Lateral strike offset per radian of wanted deflection [m/rad] (strike the
+  /// ball's right side to send it left): about 1/5.4 per the soccer spike.
+  double strike_offset_per_rad = 0.18;
+  double max_strike_offset = 0.04; ///< [m]
+  /// How far inward of the foot's direction a centred strike sends the ball
+  /// (a right foot sends it left) [rad]; the strike point corrects for it.
+  double inward_launch_bias = 0.0;
+  /// Stride adjustment predicts the next step as this share of "current pace ×
+  /// last step time" plus the rest of the running mean step length [0, 1].
+  double paced_step_weight = 1.0;
+  /// After the ball leaves the foot: plain walking targets with these gains until touch-down.
+  PdGains post_hip{800.0, 60.0}, post_knee{600.0, 40.0};
+  int post_kick_steps = 3;         ///< walking steps counted as recovery
+  /// Kicks allowed: a ball that stops short of the goal is approached and kicked again.
+  int attempts = 3;
+  /// The kick starts only this well aligned: |cross-track error| [m] and |heading error| [rad].
+  double max_cross_error = 0.2, max_heading_error = 0.35;
+  /// Commanded distance [m] → strength in [0, 1.5] scaling the bumps; a table,
+  /// linear between points (calibrated: the ball's rest distance on both engines).
+  std::vector<Eigen::Vector2d> strength_by_distance{{5.0, 0.5}, {11.0, 1.0}, {20.0, 1.2}};
+  /// The same strength sends the ball farther when the walker comes in
+  /// faster (measured on both engines: about 1.45 in log distance per m/s of COM speed). The
+  /// table holds for `reference_speed` [m/s]; at COM speed v along the strike
+  /// line the commanded distance is looked up as d·exp(−gain·(v − reference_speed)).
+  double reference_speed = 1.0;
+  double distance_speed_gain = 0.0;  ///< [1/(m/s)]; 0: no compensation
+  /// Toward a goal the kick is planned for this many times the distance to
+  /// it, so the ball still rolls briskly at the line.
+  double goal_distance_factor = 1.5;
+};
+
+struct SoccerControllerDef {
+  std::string name;
+  std::string source;              ///< file the definition came from (for messages)
+  ApproachDef approach;
+  DribbleDef dribble;
+  KickDef kick;
+};
+
+}  // namespace soccerbiped

@@ -1,0 +1,122 @@
+#pragma once
+/// @file
+/// The task-level state machine shared by dribble and kick:
+/// approach → dribble (or kick → recover) → re-approach when the ball gets
+/// away → done. Each tick it turns the character, ball and gait state into a
+/// WalkCommand (with swing changes for taps and kicks) for the walk controller.
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "soccerbiped/soccer/aim_window.hpp"
+#include "soccerbiped/model/ball.hpp"
+#include "soccerbiped/soccer/ball_approach.hpp"
+#include "soccerbiped/model/character_model.hpp"
+#include "soccerbiped/model/character_state.hpp"
+#include "soccerbiped/soccer/kick_step.hpp"
+#include "soccerbiped/soccer/soccer_controller_def.hpp"
+#include "soccerbiped/soccer/strike_aim.hpp"
+#include "soccerbiped/control/walk_controller.hpp"
+
+namespace soccerbiped {
+
+enum class SoccerSkill { kDribble, kKick };
+enum class TaskPhase { kApproach, kDribble, kKick, kRecover, kDone };
+const char* to_string(TaskPhase phase);
+
+/// What the kick did (filled as it happens).
+struct KickRecord {
+  double start_time = 0.0;           ///< the kick step began [s]
+  double strength = 0.0;             ///< the swing's strength, in [0, 1.5]
+  double com_speed = 0.0;            ///< COM speed along the strike line as the step began [m/s]
+  std::optional<double> contact_time;  ///< first foot–ball contact [s]
+  double foot_speed = 0.0;           ///< kicking toe speed at contact [m/s]
+  StrikePoint strike;                ///< the planned strike point
+  std::optional<Eigen::Vector3d> contact_p_W;  ///< where the foot met the ball: the ball centre then [m]
+  double contact_offset = 0.0;       ///< measured: toe centre's lateral offset from the ball centre, + left [m]
+  double toe_yaw = 0.0;              ///< the toe's heading at contact [rad], W
+  double toe_motion_direction = 0.0; ///< heading of the toe's horizontal velocity at contact [rad], W
+  Side leg = Side::kRight;
+};
+
+class SoccerTask {
+ public:
+  /// `target_W`: where the ball should go (the goal's aim point or an open-field
+  /// target); `kick_distance`: the commanded ball travel for a kick [m] (empty:
+  /// the distance to the target).
+  SoccerTask(const CharacterModel& model, SoccerControllerDef def, SoccerSkill skill, const BallParams& ball,
+             const Eigen::Vector2d& target_W, std::optional<double> kick_distance = std::nullopt);
+
+  /// The command for this tick. `walk` is the controller the command goes to
+  /// (read for stance, phase, steps and its gains).
+  WalkCommand update(const CharacterState& character, const BallState& ball, const WalkController& walk);
+
+  /// After a goal (or when the task is over otherwise): keep walking ahead, no more kicks.
+  void finish() {
+    phase_ = TaskPhase::kDone;
+    finished_ = true;
+  }
+  /// A kick that left the ball short may still be followed by another.
+  bool may_kick_again() const {
+    return skill_ == SoccerSkill::kKick && !finished_ && static_cast<int>(kicks_.size()) < def_.kick.attempts;
+  }
+  /// On an open field the one kick is the measurement: no second attempt.
+  void single_kick() { def_.kick.attempts = 1; }
+  /// A dribble into a goal: aim at the part of the mouth the walker lines up
+  /// with (DribbleDef::aim_in_mouth) instead of the fixed target.
+  /// The margins come from the skill's DribbleDef.
+  void aim_in_mouth(const AimWindow& mouth) {
+    mouth_ = mouth;
+    mouth_->margin = def_.dribble.aim_margin;
+    mouth_->angle_margin = def_.dribble.aim_angle_margin;
+  }
+
+  TaskPhase phase() const { return phase_; }
+  SoccerSkill skill() const { return skill_; }
+  int re_approaches() const { return re_approaches_; }
+  int taps() const { return taps_; }
+  const std::vector<KickRecord>& kicks() const { return kicks_; }
+  /// True from the tick a kick's ball contact ends.
+  bool kicked() const { return kicked_; }
+  const ApproachOutput& approach() const { return approach_; }
+  const SoccerControllerDef& def() const { return def_; }
+
+ private:
+  bool leg_touches_ball(const CharacterState& s, Side leg) const;
+  double lane_offset() const;
+  Side kick_leg(const ApproachOutput& a, const CharacterState& s, const WalkController& walk) const;
+
+  CharacterModel model_;
+  SoccerControllerDef def_;
+  SoccerSkill skill_;
+  BallParams ball_;
+  Eigen::Vector2d target_W_;
+  std::optional<AimWindow> mouth_;
+  std::optional<double> kick_distance_;
+  BallApproach approach_ctl_;
+  KickStep kick_;
+  ApproachOutput approach_;
+  TaskPhase phase_ = TaskPhase::kApproach;
+  std::array<std::vector<int>, 2> leg_bodies_;  ///< shank, foot, toes by side
+  std::array<int, 2> toe_body_{-1, -1};
+  int last_steps_ = -1;
+  double stride_scale_ = 1.0;      ///< duration scale of this step (kick: stride adjustment)
+  double step_length_ = 0.45;      ///< running estimate of one step's length [m]
+  double step_time_ = 0.0;         ///< duration of the last step [s]
+  double last_touchdown_time_ = -1.0;
+  std::optional<Eigen::Vector2d> last_stance_ankle_W_;
+  int recover_steps_left_ = 0;
+  bool tap_this_step_ = false;
+  double boost_until_ = -1.0;
+  bool touching_ = false;
+  bool kicked_ = false;
+  bool finished_ = false;
+  int re_approaches_ = 0;
+  int taps_ = 0;
+  std::optional<double> done_heading_;
+  std::vector<KickRecord> kicks_;
+};
+
+}  // namespace soccerbiped

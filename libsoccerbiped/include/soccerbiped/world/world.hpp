@@ -1,0 +1,78 @@
+#pragma once
+/// @file
+/// The small interface a physics engine implements for the core.
+///
+/// A world holds a ground plane, characters, balls and static boxes. A control
+/// tick is: read_character_state → (controller) → apply_joint_torques → step.
+/// Forces and torques added between two steps act during the next step only.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "soccerbiped/model/ball.hpp"
+#include "soccerbiped/model/character_model.hpp"
+#include "soccerbiped/model/character_state.hpp"
+#include "soccerbiped/model/static_box.hpp"
+#include "soccerbiped/world/world_config.hpp"
+
+namespace soccerbiped {
+
+/// Handles are indices in creation order.
+struct CharacterId { int index = -1; };
+struct BallId { int index = -1; };
+struct BoxId { int index = -1; };
+
+class World {
+ public:
+  virtual ~World() = default;
+  World() = default;
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// "ode", "bullet", ...
+  virtual std::string backend_name() const = 0;
+  virtual const WorldConfig& config() const = 0;
+
+  /// Adds a character in `pose`. The model is copied. Throws DataError if the
+  /// pose does not fit the model.
+  virtual CharacterId add_character(const CharacterModel& model, const CharacterPose& pose) = 0;
+  virtual BallId add_ball(const BallParams& params, const BallState& initial) = 0;
+  virtual BoxId add_static_box(const StaticBox& box) = 0;
+
+  /// Joint torques τ_J [N·m], world frame, one per joint in model order:
+  /// +τ on the child, −τ on the parent. Components a joint cannot produce
+  /// (the constrained directions of hinges and universals) are absorbed by it.
+  /// Accumulates until the next step.
+  virtual void add_joint_torques(CharacterId id, const Eigen::Vector3d* tau_W, int count) = 0;
+  /// A force [N], W, at the COM of a body of a character. Until the next step.
+  virtual void add_body_force(CharacterId id, int body, const Eigen::Vector3d& f_W) = 0;
+  /// A force [N], W, applied at world point p_W [m] of a body. Until the next step.
+  virtual void add_body_force_at(CharacterId id, int body, const Eigen::Vector3d& f_W,
+                                 const Eigen::Vector3d& p_W) = 0;
+  virtual void add_ball_force(BallId id, const Eigen::Vector3d& f_W) = 0;
+  /// Teleport a ball (release, reset). Its contact record is cleared.
+  virtual void set_ball_state(BallId id, const BallState& state) = 0;
+
+  /// Advances exactly one step of `dt` seconds (dt > 0).
+  virtual void step(double dt) = 0;
+
+  /// Fills `out` (sized by the caller with resize_for, or resized here once).
+  virtual void read_character_state(CharacterId id, CharacterState* out) const = 0;
+  virtual BallState ball_state(BallId id) const = 0;
+
+  /// Whether ball-joint limits bound exactly the Euler angles of JointDef
+  /// (true), or only approximately (an engine without such limits; see the
+  /// backend's header for what it does instead).
+  virtual bool exact_ball_joint_limits() const { return true; }
+
+  virtual int character_count() const = 0;
+  virtual const CharacterModel& character_model(CharacterId id) const = 0;
+  /// Simulated time [s] and steps taken since creation.
+  virtual double time() const = 0;
+  virtual std::int64_t steps() const = 0;
+};
+
+}  // namespace soccerbiped

@@ -1,0 +1,269 @@
+#include "soccerbiped/soccer/soccer_task.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "soccerbiped/model/heading.hpp"
+
+namespace soccerbiped {
+
+const char* to_string(TaskPhase phase) {
+  switch (phase) {
+    case TaskPhase::kApproach: return "approach";
+    case TaskPhase::kDribble: return "dribble";
+    case TaskPhase::kKick: return "kick";
+    case TaskPhase::kRecover: return "recover";
+    case TaskPhase::kDone: return "done";
+  }
+  return "?";
+}
+
+SoccerTask::SoccerTask(const CharacterModel& model, SoccerControllerDef def, SoccerSkill skill,
+                       const BallParams& ball, const Eigen::Vector2d& target_W, std::optional<double> kick_distance)
+    : model_(model),
+      def_(std::move(def)),
+      skill_(skill),
+      ball_(ball),
+      target_W_(target_W),
+      kick_distance_(kick_distance),
+      approach_ctl_(def_.approach, ball),
+      kick_(def_.kick) {
+  for (int b = 0; b < static_cast<int>(model_.bodies.size()); ++b) {
+    const FootSide f = model_.bodies[b].foot;
+    if (f == FootSide::kNone) continue;
+    const int side = f == FootSide::kLeft ? 0 : 1;
+    leg_bodies_[side].push_back(b);
+    // The toes are the foot body that hangs off another foot body.
+    for (const JointDef& j : model_.joints)
+      if (j.child == b && model_.bodies[j.parent].foot == f) toe_body_[side] = b;
+    // The shank above the foot belongs to the leg too.
+    for (const JointDef& j : model_.joints)
+      if (j.child == b && model_.bodies[j.parent].foot == FootSide::kNone) leg_bodies_[side].push_back(j.parent);
+  }
+  for (int side = 0; side < 2; ++side)
+    if (toe_body_[side] < 0 && !leg_bodies_[side].empty()) toe_body_[side] = leg_bodies_[side].front();
+}
+
+double SoccerTask::lane_offset() const { return def_.approach.lane_offset; }
+
+bool SoccerTask::leg_touches_ball(const CharacterState& s, Side leg) const {
+  for (int b : leg_bodies_[static_cast<int>(leg)])
+    if (s.bodies[b].contact.touches_ball) return true;
+  return false;
+}
+
+Side SoccerTask::kick_leg(const ApproachOutput& a, const CharacterState& s, const WalkController& walk) const {
+  if (def_.kick.leg == "left") return Side::kLeft;
+  if (def_.kick.leg == "right") return Side::kRight;
+  // auto: the foot whose lane is nearer the ball.
+  const Eigen::Vector2d n(-a.line_W.y(), a.line_W.x());
+  auto lane_error = [&](Side side) {
+    return std::abs((a.aim_ball_W - s.joints[walk.ankle_joint(side)].anchor_W.head<2>()).dot(n));
+  };
+  return lane_error(Side::kLeft) < lane_error(Side::kRight) ? Side::kLeft : Side::kRight;
+}
+
+WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, const WalkController& walk) {
+  const double t = s.time;
+  const Eigen::Vector2d p_com = s.p_WCom.head<2>();
+  const double heading = heading_of(s.bodies[model_.root].q_WB);
+  // Re-aim while going for the ball; hold the aim while dribbling, where a
+  // target that followed the walker's line would let the dribble wander.
+  if (mouth_ && skill_ == SoccerSkill::kDribble && def_.dribble.aim_in_mouth && phase_ != TaskPhase::kDribble) {
+    target_W_ = aim_point(*mouth_, p_com, ball.p_WBl.head<2>());
+  }
+  approach_ = approach_ctl_.update(p_com, s.v_WCom.head<2>(), heading, ball.p_WBl.head<2>(), ball.v_WBl.head<2>(), target_W_,
+                                   lane_offset(), phase_ != TaskPhase::kDribble, phase_ == TaskPhase::kApproach);
+  const Eigen::Vector2d g = approach_.line_W;
+  const Eigen::Vector2d n(-g.y(), g.x());
+  const Side swing = walk.swing_side();
+  // The swing foot's lateral direction: left of the heading the walk steers to.
+  const Eigen::Vector2d left(-std::sin(walk.heading_reference()), std::cos(walk.heading_reference()));
+
+  // Kicks, and the dribble's taps when they are gentle kicks.
+  const bool striker = skill_ == SoccerSkill::kKick || (skill_ == SoccerSkill::kDribble && def_.dribble.kick_taps);
+  // Touch-down: the step that just began may become a kick or a tap.
+  if (walk.steps_taken() != last_steps_) {
+    const bool first = last_steps_ < 0;
+    last_steps_ = walk.steps_taken();
+    tap_this_step_ = false;
+    if (kick_.active()) {
+      kick_.end();
+      if (kicked_ && skill_ == SoccerSkill::kDribble) {
+        kicked_ = false;  // a tap: follow the ball and tap again
+        phase_ = TaskPhase::kDribble;
+      } else if (kicked_) {
+        phase_ = TaskPhase::kRecover;
+        recover_steps_left_ = def_.kick.post_kick_steps;
+        done_heading_ = walk.heading_reference();
+      } else {
+        phase_ = TaskPhase::kApproach;  // the kick missed: try again
+      }
+    } else if (phase_ == TaskPhase::kRecover) {
+      if (--recover_steps_left_ <= 0) phase_ = TaskPhase::kDone;
+    } else if (phase_ == TaskPhase::kDone && may_kick_again() && ball.v_WBl.head<2>().norm() < 0.2) {
+      // The ball stopped short: go and kick it again.
+      kicked_ = false;
+      done_heading_.reset();
+      phase_ = TaskPhase::kApproach;
+    }
+    stride_scale_ = 1.0;
+    const Eigen::Vector2d stance_ankle_now = s.joints[walk.ankle_joint(walk.stance())].anchor_W.head<2>();
+    if (last_stance_ankle_W_) {
+      const double length = (stance_ankle_now - *last_stance_ankle_W_).dot(g);
+      if (length > 0.15 && length < 0.9) step_length_ += 0.3 * (length - step_length_);
+    }
+    last_stance_ankle_W_ = stance_ankle_now;
+    if (last_touchdown_time_ >= 0.0) step_time_ = t - last_touchdown_time_;
+    last_touchdown_time_ = t;
+    // The next step's length if the walker keeps its pace: the running mean
+    // lags when it speeds up out of a turn and the kick window is missed.
+    const double v_along = s.v_WCom.head<2>().dot(g);
+    const double paced = v_along > 0.2 && step_time_ > 0.0 ? std::clamp(v_along * step_time_, 0.2, 0.7) : step_length_;
+    const double w = def_.kick.paced_step_weight;
+    const double next_step = w * paced + (1.0 - w) * step_length_;
+    if (!first && phase_ != TaskPhase::kDone && phase_ != TaskPhase::kRecover) {
+      const Eigen::Vector2d stance_ankle = s.joints[walk.ankle_joint(walk.stance())].anchor_W.head<2>();
+      const Eigen::Vector2d swing_ankle = s.joints[walk.ankle_joint(swing)].anchor_W.head<2>();
+      const Eigen::Vector2d b = ball.p_WBl.head<2>();
+      const double ahead = (b - stance_ankle).dot(g);
+      const double lateral = (b - swing_ankle).dot(n);
+      // "auto" kicks with whichever leg is about to swing.
+      const bool kicker_swings = def_.kick.leg == "auto" || swing == kick_leg(approach_, s, walk);
+      const bool well_aligned = approach_.aligned && std::abs(approach_.cross) < def_.kick.max_cross_error &&
+                                std::abs(approach_.heading_error) < def_.kick.max_heading_error;
+      if (striker && !kicked_ && !finished_ && well_aligned && kicker_swings &&
+          ahead >= def_.kick.window.x() && ahead <= def_.kick.window.y() &&
+          std::abs(lateral) <= def_.kick.lateral_window && ball.v_WBl.head<2>().norm() < 0.5) {
+        const double distance =
+            kick_distance_ ? *kick_distance_ : def_.kick.goal_distance_factor * (target_W_ - b).norm();
+        // Close to the goal the dribble's last touch is a shot.
+        const bool shot = skill_ == SoccerSkill::kKick || (target_W_ - b).norm() < def_.dribble.finish_distance;
+        const double strength =
+            shot ? kick_strength_for_distance(def_.kick, distance, v_along) : def_.dribble.tap_strength;
+        kick_.begin(strength);
+        if (skill_ == SoccerSkill::kDribble) ++taps_;
+        KickRecord k;
+        k.start_time = t;
+        k.strength = strength;
+        k.com_speed = v_along;
+        k.leg = swing;
+        // A centred strike sends the ball a little inward of the foot (measured):
+        // the strike point is chosen from where a centred strike would send it.
+        const double inward = swing == Side::kRight ? def_.kick.inward_launch_bias : -def_.kick.inward_launch_bias;
+        k.strike = choose_strike_point(b, ball_.radius, walk.heading_reference() + inward, target_W_,
+                                       def_.kick.strike_offset_per_rad, def_.kick.max_strike_offset);
+        kicks_.push_back(k);
+        phase_ = TaskPhase::kKick;
+      } else if (striker && !kicked_ && !finished_ && approach_.aligned && ahead > 0.0 &&
+                 ahead < 4.0) {
+        // Stride adjustment: time the steps so that a foot lands with the ball
+        // in the window ahead of it while the kicking leg is the one to swing.
+        const Side kicker = def_.kick.leg == "auto" ? swing : kick_leg(approach_, s, walk);
+        const double target = 0.5 * (def_.kick.window.x() + def_.kick.window.y());
+        // The foot now swinging lands next; it is the support foot unless it kicks.
+        const bool lands_as_support = swing != kicker || def_.kick.leg == "auto";
+        const double to_go = ahead - target;  // from the stance ankle to where the support foot should land
+        const int min_steps = lands_as_support ? 1 : 2;
+        if (to_go > 0.0) {
+          const int parity = def_.kick.leg == "auto" ? 1 : 2;
+          const int extra = std::max(0, static_cast<int>(std::lround((to_go / next_step - min_steps) / parity)));
+          const double steps = min_steps + parity * extra;
+          stride_scale_ = std::clamp(to_go / (steps * next_step), 0.75, 1.25);
+        } else {
+          stride_scale_ = 0.75;
+        }
+      } else if (skill_ == SoccerSkill::kDribble && phase_ == TaskPhase::kDribble && def_.dribble.tap &&
+                 ahead >= def_.dribble.tap_window.x() && ahead <= def_.dribble.tap_window.y() &&
+                 std::abs(lateral) <= def_.dribble.tap_lateral_window) {
+        tap_this_step_ = true;
+        ++taps_;
+      }
+    }
+  }
+
+  // Ball contact: kick bookkeeping, and the dribble's short gain boost.
+  const bool touching = leg_touches_ball(s, Side::kLeft) || leg_touches_ball(s, Side::kRight);
+  if (touching && !touching_) boost_until_ = t + def_.dribble.boost_time;
+  touching_ = touching;
+  if (kick_.active() && !kicks_.empty()) {
+    KickRecord& k = kicks_.back();
+    const bool leg_touch = leg_touches_ball(s, k.leg);
+    if (leg_touch && !k.contact_time) {
+      k.contact_time = t;
+      const BodyState& toe = s.bodies[toe_body_[static_cast<int>(k.leg)]];
+      k.foot_speed = toe.v_WB.norm();
+      k.contact_p_W = ball.p_WBl;
+      k.contact_offset = (toe.p_WB.head<2>() - ball.p_WBl.head<2>()).dot(left);
+      k.toe_yaw = heading_of(toe.q_WB);
+      k.toe_motion_direction = std::atan2(toe.v_WB.y(), toe.v_WB.x());
+    }
+    if (kick_.observe_contact(leg_touch)) kicked_ = true;
+  }
+
+  // Task transitions outside kicks.
+  if (skill_ == SoccerSkill::kDribble && phase_ != TaskPhase::kDone) {
+    const bool close = approach_.aligned && approach_.distance < def_.dribble.lost_distance;
+    if (phase_ == TaskPhase::kApproach && close) phase_ = TaskPhase::kDribble;
+    if (phase_ == TaskPhase::kDribble && !close) {
+      phase_ = TaskPhase::kApproach;
+      ++re_approaches_;
+    }
+  }
+  if (phase_ == TaskPhase::kDone && !done_heading_) done_heading_ = walk.heading_reference();
+
+  WalkCommand c;
+  c.ball_step = tap_this_step_ || phase_ == TaskPhase::kKick;
+  c.heading = approach_.heading;
+  c.speed = approach_.speed;
+  c.lateral_speed = approach_.lateral_speed;
+  switch (phase_) {
+    case TaskPhase::kDone:
+    case TaskPhase::kRecover:
+      c.heading = done_heading_ ? *done_heading_ : walk.heading_reference();
+      c.speed = def_.kick.approach_speed;
+      c.lateral_speed = 0.0;
+      break;
+    case TaskPhase::kKick: {
+      c.speed = def_.kick.approach_speed;
+      const KickRecord& k = kicks_.back();
+      const BodyState& toe = s.bodies[toe_body_[static_cast<int>(k.leg)]];
+      const double error_y = (ball.p_WBl.head<2>() - toe.p_WB.head<2>()).dot(left) + k.strike.offset;
+      const double error_rate_y = (ball.v_WBl.head<2>() - toe.v_WB.head<2>()).dot(left);
+      c.swing = kick_.adjust(walk.phase(), error_y, error_rate_y);
+      break;
+    }
+    case TaskPhase::kDribble:
+      c.speed = def_.dribble.speed;
+      [[fallthrough]];
+    case TaskPhase::kApproach:
+      if (skill_ == SoccerSkill::kKick && approach_.distance < def_.kick.slow_distance)
+        c.speed = std::min(c.speed, def_.kick.approach_speed);
+      if (tap_this_step_ || t < boost_until_ || stride_scale_ != 1.0) {
+        SwingAdjust a;
+        a.duration_scale = stride_scale_;
+        if (tap_this_step_ && !touching_) {
+          // Aim the tapping toe at the ball's centre, across the line only as far as the limit.
+          a.duration_scale = def_.dribble.tap_duration_scale;
+          const Eigen::Vector2d toe = s.bodies[toe_body_[static_cast<int>(swing)]].p_WB.head<2>();
+          const StrikePoint strike = choose_strike_point(ball.p_WBl.head<2>(), ball_.radius, walk.heading_reference(),
+                                                         target_W_, def_.kick.strike_offset_per_rad,
+                                                         def_.kick.max_strike_offset);
+          const double error_y = (ball.p_WBl.head<2>() - toe).dot(left) + strike.offset;
+          a.hip_roll = std::clamp(def_.dribble.tap_aim_gain * error_y, -def_.dribble.tap_aim_limit,
+                                  def_.dribble.tap_aim_limit);
+        }
+        if (t < boost_until_ && def_.dribble.boost_scale != 1.0) {
+          const PdGains& hip = walk.def().joint_gains[walk.hip_joint(swing)].gains;
+          const PdGains& knee = walk.def().joint_gains[walk.knee_joint(swing)].gains;
+          a.hip_gains = PdGains{hip.kp * def_.dribble.boost_scale, hip.kd * def_.dribble.boost_scale};
+          a.knee_gains = PdGains{knee.kp * def_.dribble.boost_scale, knee.kd * def_.dribble.boost_scale};
+        }
+        c.swing = a;
+      }
+      break;
+  }
+  return c;
+}
+
+}  // namespace soccerbiped
