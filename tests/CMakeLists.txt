@@ -26,6 +26,19 @@ target_compile_definitions(soccerbiped_unit_tests PRIVATE
   SOCCERBIPED_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/libsoccerbiped/data")
 catch_discover_tests(soccerbiped_unit_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit)
 
+# ---- layers: no include crosses the core's layers the wrong way -----------
+add_test(NAME "layers: no include crosses a layer the wrong way"
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
+# The check itself, on a fixture tree with one wrong include of each kind.
+add_test(NAME "layers: the check names an upward include, an engine header in the core and a backend reading control"
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=${CMAKE_COMMAND}
+    "-DARGS=-DROOT=${CMAKE_CURRENT_SOURCE_DIR}/layers/fixture|-P|${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake"
+    -DSTATUS=1 "-DPATTERN=model/upward.hpp: includes.*model may include only model.*engine.cpp: includes ode/ode.h: the core never.*engine.cpp: includes sim/scenario.hpp: control.*toy_world.cpp: includes.*backend may include only model,"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.cmake)
+set_tests_properties("layers: no include crosses a layer the wrong way"
+  "layers: the check names an upward include, an engine header in the core and a backend reading control"
+  PROPERTIES LABELS layers)
+
 # ---- backend contract suite: the same tests on every built backend -------
 add_library(soccerbiped_test_support STATIC support/test_backends.cpp support/test_models.cpp)
 target_include_directories(soccerbiped_test_support PUBLIC support)
