@@ -32,6 +32,14 @@ add_library(soccerbiped_core
   src/control/curve.cpp
   src/control/feedback_error_learning.cpp
   src/control/pd_servo.cpp
+  src/control/fel_channels.cpp
+  src/control/gait_fsm.cpp
+  src/control/leg_joints.cpp
+  src/control/pose_targets.cpp
+  src/control/servo_bank.cpp
+  src/control/simbicon_balance.cpp
+  src/control/steering.cpp
+  src/control/target_pose.cpp
   src/control/walk_controller.cpp
   src/control/walk_controller_loader.cpp
   src/soccer/aim_window.cpp

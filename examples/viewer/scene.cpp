@@ -64,20 +64,18 @@ void add_field_markings(const Goal* goal, Scene* s) {
   s->stripe_origin_W = c;
 }
 
-std::vector<BodyPose> ghost_pose(const CharacterModel& m, const WalkController& controller,
-                                 const CharacterState& state) {
+std::vector<BodyPose> ghost_pose(const CharacterModel& m, const PoseTargets& targets, const CharacterState& state) {
   std::vector<BodyPose> out(m.bodies.size());
   const BodyState& pelvis = state.bodies[m.root];
   out[m.root] = {pelvis.p_WB, pelvis.q_WB};
   const Eigen::Quaterniond q_WC = heading_rotation(heading_of(pelvis.q_WB));
-  const std::vector<Eigen::Quaterniond>& targets = controller.joint_targets();
   // Parent-first joint order: the same pass as forward_kinematics, but each
   // target is a rotation (the controller's), not joint coordinates.
   for (std::size_t j = 0; j < m.joints.size(); ++j) {
     const JointDef& joint = m.joints[j];
     const BodyPose& parent = out[joint.parent];
     BodyPose& child = out[joint.child];
-    child.q_WB = controller.character_frame_target(static_cast<int>(j)) ? q_WC * targets[j] : parent.q_WB * targets[j];
+    child.q_WB = targets.character_frame[j] ? q_WC * targets.q[j] : parent.q_WB * targets.q[j];
     child.q_WB.normalize();
     child.p_WB = parent.p_WB + parent.q_WB * joint.anchor_P - child.q_WB * joint.anchor_C;
   }
@@ -91,7 +89,7 @@ Scene scene_from_run(ScenarioRun& run, const std::vector<Push>& pushes, const Sc
   s.time = run.time();
   s.bodies.resize(m.bodies.size());
   for (std::size_t b = 0; b < m.bodies.size(); ++b) s.bodies[b] = {state.bodies[b].p_WB, state.bodies[b].q_WB};
-  if (o.ghost) s.ghost = ghost_pose(m, run.controller(), state);
+  if (o.ghost) s.ghost = ghost_pose(m, run.walk_memory().pose, state);
   if (run.ball()) {
     const BallState ball = run.world().ball_state(*run.ball());
     s.ball = BodyPose{ball.p_WBl, ball.q_WBl};

@@ -77,8 +77,7 @@ void add_field_markings(const Goal* goal, Scene* scene);
 /// The target pose of the walk controller: the root at the real pelvis pose,
 /// every other body from its joint's target (relative to its parent, or in the
 /// heading frame where the controller tracks it there).
-std::vector<BodyPose> ghost_pose(const CharacterModel& model, const WalkController& controller,
-                                 const CharacterState& state);
+std::vector<BodyPose> ghost_pose(const CharacterModel& model, const PoseTargets& targets, const CharacterState& state);
 
 /// Steps `run` until its time reaches `time` (to within a quarter tick) or it
 /// finishes: how the viewer (and its test) reaches the instant of a frame.

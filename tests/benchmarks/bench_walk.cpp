@@ -36,6 +36,7 @@ struct Walking {
   std::unique_ptr<World> world;
   CharacterId id;
   WalkController controller;
+  WalkMemory memory;
   CharacterState state;
   std::vector<Eigen::Vector3d> tau;
   WalkCommand command;
@@ -43,6 +44,7 @@ struct Walking {
   Walking(const std::string& backend, double warmup)
       : world(builtin_backends().create(backend)),
         controller(default_character(), default_walk_controller(default_character()), kDt),
+        memory(controller.initial_memory()),
         tau(default_character().joints.size()) {
     CharacterPose pose = default_character().default_pose;
     pose.v_W = Eigen::Vector3d(0.4, 0.25, 0);
@@ -53,7 +55,7 @@ struct Walking {
   }
   void tick(bool control) {
     if (control) {
-      controller.compute(state, command, tau.data());
+      controller.compute(state, command, memory, tau.data());
       world->add_joint_torques(id, tau.data(), static_cast<int>(tau.size()));
     }
     world->step(kDt);
@@ -114,7 +116,7 @@ void BM_WalkRealTimeFactor(benchmark::State& state) {
 void BM_ControllerTick(benchmark::State& state) {
   Walking w(builtin_backends().names().front(), 2.0);
   for (auto _ : state) {
-    w.controller.compute(w.state, w.command, w.tau.data());
+    w.controller.compute(w.state, w.command, w.memory, w.tau.data());
     benchmark::DoNotOptimize(w.tau.data());
   }
 }

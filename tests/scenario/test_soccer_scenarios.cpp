@@ -269,8 +269,8 @@ TEST_CASE("ball-aware FEL learns ball steps and impacts apart and leaves a walk 
   def.fel.ball_aware = true;
   walk.controller = def;
   const auto aware = run_to_end(walk);
-  const FeedbackErrorLearner& p = plain->controller().fel();
-  const FeedbackErrorLearner& a = aware->controller().fel();
+  const FeedbackErrorLearner& p = plain->walk_memory().fel.learner;
+  const FeedbackErrorLearner& a = aware->walk_memory().fel.learner;
   REQUIRE(a.channels() == 2 * per_context + per_context / static_cast<int>(def.states.size()));
   bool same = true;
   for (int c = 0; c < per_context; ++c)
@@ -285,7 +285,7 @@ TEST_CASE("ball-aware FEL learns ball steps and impacts apart and leaves a walk 
   d.duration = 20.0;
   d.controller = def;
   const auto dribbling = run_to_end(d);
-  const FeedbackErrorLearner& f = dribbling->controller().fel();
+  const FeedbackErrorLearner& f = dribbling->walk_memory().fel.learner;
   REQUIRE(dribbling->task()->taps() > 0);
   INFO("ball-step entries " << learned(f, per_context, 2 * per_context) << ", impact entries "
                             << learned(f, 2 * per_context, f.channels()));

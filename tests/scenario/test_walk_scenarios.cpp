@@ -336,7 +336,7 @@ TEST_CASE("FEL learns nothing while the walk turns", "[scenario]") {
     std::size_t next = 0;
     while (!run.finished()) {
       run.step();
-      if (next < times.size() && run.time() >= times[next]) at[next++] = run.controller().fel().updates();
+      if (next < times.size() && run.time() >= times[next]) at[next++] = run.walk_memory().fel.learner.updates();
     }
     REQUIRE_FALSE(run.report().fell);
     return std::make_pair(at[1] - at[0], at[3] - at[2]);

@@ -263,7 +263,7 @@ TEST_CASE("ball-aware FEL adds tables for ball steps and impacts") {
   def.fel.enabled = true;
   const int per_state = static_cast<int>(default_character().joints.size()) + 1;  // joints and the root
   const int states = static_cast<int>(def.states.size());
-  CHECK(WalkController(default_character(), def, 1.0 / 2000.0).fel().channels() == states * per_state);
+  CHECK(WalkController(default_character(), def, 1.0 / 2000.0).initial_memory().fel.learner.channels() == states * per_state);
   def.fel.ball_aware = true;
-  CHECK(WalkController(default_character(), def, 1.0 / 2000.0).fel().channels() == 2 * states * per_state + per_state);
+  CHECK(WalkController(default_character(), def, 1.0 / 2000.0).initial_memory().fel.learner.channels() == 2 * states * per_state + per_state);
 }

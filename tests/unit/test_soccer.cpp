@@ -206,10 +206,10 @@ TEST_CASE("the kick step flexes hip and knee, snaps the knee, aims, then holds t
   const SwingAdjust follow = kick.adjust(0.8, 0.05);
   CHECK(follow.hip_pitch == 0.0);
   CHECK(follow.hip_roll == 0.0);
-  REQUIRE(follow.hip_gains);
-  CHECK(follow.hip_gains->kp == Approx(def.post_hip.kp));
-  REQUIRE(follow.knee_gains);
-  CHECK(follow.knee_gains->kd == Approx(def.post_knee.kd));
+  REQUIRE(follow.hip_gain_scale);
+  CHECK(follow.hip_gain_scale->kp == Approx(def.post_hip_gain_scale.kp));
+  REQUIRE(follow.knee_gain_scale);
+  CHECK(follow.knee_gain_scale->kd == Approx(def.post_knee_gain_scale.kd));
 }
 
 TEST_CASE("the approach: behind the ball on its line, walk on; off it, side-step back; ahead, go round") {

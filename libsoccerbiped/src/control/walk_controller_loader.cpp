@@ -163,6 +163,13 @@ WalkControllerDef parse_document(const nlohmann::json& doc, const std::string& s
     }
   }
 
+  if (root.has("balance")) {
+    const JsonNode b = root.at("balance");
+    const std::string name = b.string();
+    if (name == "simbicon") def.balance = BalanceStrategyKind::kSimbicon;
+    else b.fail(fmt::format("unknown balance strategy '{}' (expected simbicon)", name));
+  }
+
   if (root.has("footstep")) {
     const JsonNode f = root.at("footstep");
     FootstepDef& fs = def.footstep;

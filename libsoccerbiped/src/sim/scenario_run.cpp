@@ -129,9 +129,10 @@ ScenarioRun::ScenarioRun(const WalkScenario& sc, const BackendRegistry& backends
   command_ = sc_.command;
   command_.speed = sc_.speed ? *sc_.speed : def.steering.default_speed;
   controller_ = std::make_unique<WalkController>(model_, std::move(def), sc_.dt);
+  walk_ = controller_->initial_memory();
   if (!sc_.fel_load_path.empty()) {
     if (!controller_->def().fel.enabled) throw DataError("--fel-load", sc_.fel_load_path, "feedback error learning is off");
-    controller_->fel().load_json(read_file(sc_.fel_load_path), sc_.fel_load_path);
+    walk_.fel.learner.load_json(read_file(sc_.fel_load_path), sc_.fel_load_path);
   }
   torso_ = model_.body_index("torso");
   if (torso_ < 0) torso_ = model_.root;
@@ -239,7 +240,7 @@ void ScenarioRun::step() {
   if (ball_) ball = world_->ball_state(*ball_);
 
   if (task_) {
-    command_ = task_->update(state_, ball, *controller_);
+    command_ = task_->update(state_, ball, controller_->status(walk_));
   } else {
     while (next_heading_ < sc_.headings.size() && sc_.headings[next_heading_].time <= t)
       command_.heading = sc_.headings[next_heading_++].heading;
@@ -247,20 +248,20 @@ void ScenarioRun::step() {
       command_.speed = sc_.speeds[next_speed_++].speed;
     while (next_lateral_ < sc_.lateral_speeds.size() && sc_.lateral_speeds[next_lateral_].time <= t)
       command_.lateral_speed = sc_.lateral_speeds[next_lateral_++].lateral_speed;
-    if (!plan_started_ && !sc_.footstep_plan.empty() && t >= sc_.footstep_plan_start && controller_->phase() < 0.05 &&
-        controller_->steps_taken() > 0)
+    if (!plan_started_ && !sc_.footstep_plan.empty() && t >= sc_.footstep_plan_start && walk_.gait.phase < 0.05 &&
+        walk_.gait.steps_taken > 0)
       plan_started_ = true;  // begin at the start of a step
     if (plan_started_) {
       if (next_footstep_ < sc_.footstep_plan.size()) {
         const Eigen::Vector2d& f = sc_.footstep_plan[next_footstep_];
-        const double outward = controller_->stance() == Side::kLeft ? -1.0 : 1.0;  // swing side
+        const double outward = walk_.gait.stance == Side::kLeft ? -1.0 : 1.0;  // swing side
         command_.footstep_C = Eigen::Vector2d(f.x(), outward * f.y());
       } else {
         command_.footstep_C.reset();
       }
     }
   }
-  controller_->compute(state_, command_, tau_.data());
+  controller_->compute(state_, command_, walk_, tau_.data());
   world_->add_joint_torques(character_, tau_.data(), static_cast<int>(tau_.size()));
   for (const Push& p : sc_.pushes)
     if (t >= p.start && t < p.start + p.duration) world_->add_body_force(character_, torso_, p.force_W);
@@ -271,13 +272,13 @@ void ScenarioRun::step() {
   ++i_;
   const double now = world_->time();
   if (t >= sc_.tracking_window_start) {
-    tracking_sum_ += controller_->tracking_error_sq();
+    tracking_sum_ += walk_.tracking_error_sq;
     ++tracking_n_;
   }
-  if (controller_->steps_taken() != last_steps_taken_) {
-    last_steps_taken_ = controller_->steps_taken();
-    r_.footsteps.push_back({now, static_cast<int>(controller_->stance()), controller_->last_footstep_W(),
-                            controller_->last_footstep_target_W()});
+  if (walk_.gait.steps_taken != last_steps_taken_) {
+    last_steps_taken_ = walk_.gait.steps_taken;
+    r_.footsteps.push_back({now, static_cast<int>(walk_.gait.stance), walk_.gait.last_footstep_W,
+                            walk_.balance.last_footstep_target_W});
     if (plan_started_ && next_footstep_ < sc_.footstep_plan.size()) ++next_footstep_;
   }
 
@@ -369,8 +370,8 @@ void ScenarioRun::step() {
     trace_ << fmt::format("{:.4f},{:.5f},{:.5f},{:.5f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{},{:.4f},{:.4f},{:.1f},{:.1f},",
                           now, state_.p_WCom.x(), state_.p_WCom.y(), state_.p_WCom.z(), state_.v_WCom.x(),
                           state_.v_WCom.y(), state_.v_WCom.z(), heading_of(state_.bodies[model_.root].q_WB),
-                          controller_->heading_reference(), controller_->stance() == Side::kLeft ? "L" : "R",
-                          controller_->phase(), state_.bodies[model_.root].p_WB.z(), state_.foot_grf_W[0].z(),
+                          walk_.steering.heading_reference, walk_.gait.stance == Side::kLeft ? "L" : "R",
+                          walk_.gait.phase, state_.bodies[model_.root].p_WB.z(), state_.foot_grf_W[0].z(),
                           state_.foot_grf_W[1].z());
     if (ball_)
       trace_ << fmt::format("{:.4f},{:.4f},{:.4f},", ball.p_WBl.x(), ball.p_WBl.y(), ball.p_WBl.z());
@@ -378,7 +379,7 @@ void ScenarioRun::step() {
       trace_ << ",,,";
     trace_ << (task_ ? to_string(task_->phase()) : "walk");
     for (Side side : {Side::kLeft, Side::kRight}) {
-      const Eigen::Vector3d& a = state_.joints[controller_->ankle_joint(side)].anchor_W;
+      const Eigen::Vector3d& a = state_.joints[controller_->legs().ankle_of(side)].anchor_W;
       trace_ << fmt::format(",{:.4f},{:.4f},{:.4f}", a.x(), a.y(), a.z());
     }
     if (task_)
@@ -440,7 +441,7 @@ void ScenarioRun::finish_report() {
   r_.distance = travel.head<2>().norm();
   const double travel_time = last_sane ? last_sane->time : r_.sim_time;
   r_.mean_speed = travel_time > 0 ? r_.distance / travel_time : 0.0;
-  r_.steps_taken = controller_->steps_taken();
+  r_.steps_taken = walk_.gait.steps_taken;
   r_.final_heading = last_sane ? last_sane->heading : heading_of(state_.bodies[model_.root].q_WB);
   r_.tracking_error_rms = tracking_n_ > 0 ? std::sqrt(tracking_sum_ / tracking_n_) : 0.0;
   if (ball_) {
@@ -493,7 +494,7 @@ void ScenarioRun::finish_report() {
   if (!report_done_ && !sc_.fel_save_path.empty()) {
     std::ofstream out(sc_.fel_save_path);
     if (!out) throw DataError("--fel-save", sc_.fel_save_path, "cannot open file for writing");
-    out << controller_->fel().to_json() << "\n";
+    out << walk_.fel.learner.to_json() << "\n";
   }
   report_done_ = true;
 }

@@ -23,14 +23,14 @@ SwingAdjust KickStep::adjust(double phase, double foot_error_y, double foot_erro
   a.duration_scale = def_.duration_scale;
   if (stage_ == Stage::kFollowThrough) {
     // Walking targets with feedback, held firmly, so the foot lands near.
-    a.hip_gains = def_.post_hip;
-    a.knee_gains = def_.post_knee;
+    a.hip_gain_scale = def_.post_hip_gain_scale;
+    a.knee_gain_scale = def_.post_knee_gain_scale;
     return a;
   }
   a.hip_pitch = strength_ * bump(def_.hip_bump, def_.hip_bump_phase, def_.hip_bump_width, phase);
   a.knee = strength_ * bump(def_.knee_bump, def_.knee_bump_phase, def_.knee_bump_width, phase);
   if (phase > def_.knee_snap_phase) a.knee_max = def_.knee_snap_max;
-  if (def_.kick_knee_gains.size() == 2) a.knee_gains = PdGains{def_.kick_knee_gains[0], def_.kick_knee_gains[1]};
+  a.knee_gain_scale = def_.kick_knee_gain_scale;
   a.hip_roll = std::clamp(def_.aim_gain * (foot_error_y + def_.aim_lead * foot_error_rate_y), -def_.aim_limit, def_.aim_limit);
   return a;
 }

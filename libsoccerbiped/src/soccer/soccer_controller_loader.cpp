@@ -38,7 +38,8 @@ void range(const JsonNode& n, const char* key, Eigen::Vector2d* out) {
   if (a >= b) v.fail(fmt::format("lower {} >= upper {}", a, b));
   *out = {a, b};
 }
-void gains(const JsonNode& n, const char* key, PdGains* out) {
+// [kp scale, kd scale], each >= 0.
+void gain_scale(const JsonNode& n, const char* key, GainScale* out) {
   if (!n.has(key)) return;
   const JsonNode v = n.at(key);
   v.array_size(2);
@@ -116,11 +117,7 @@ void read_kick(const JsonNode& n, KickDef* k) {
   positive(n, "knee_bump_width", &k->knee_bump_width);
   unit_interval(n, "knee_snap_phase", &k->knee_snap_phase);
   number(n, "knee_snap_max", &k->knee_snap_max);
-  if (n.has("kick_knee_gains")) {
-    PdGains g;
-    gains(n, "kick_knee_gains", &g);
-    k->kick_knee_gains = {g.kp, g.kd};
-  }
+  gain_scale(n, "kick_knee_gain_scale", &k->kick_knee_gain_scale);
   non_negative(n, "aim_gain", &k->aim_gain);
   non_negative(n, "aim_limit", &k->aim_limit);
   non_negative(n, "aim_lead", &k->aim_lead);
@@ -128,8 +125,8 @@ void read_kick(const JsonNode& n, KickDef* k) {
   non_negative(n, "max_strike_offset", &k->max_strike_offset);
   number(n, "inward_launch_bias", &k->inward_launch_bias);
   unit_interval(n, "paced_step_weight", &k->paced_step_weight);
-  gains(n, "post_hip_gains", &k->post_hip);
-  gains(n, "post_knee_gains", &k->post_knee);
+  gain_scale(n, "post_hip_gain_scale", &k->post_hip_gain_scale);
+  gain_scale(n, "post_knee_gain_scale", &k->post_knee_gain_scale);
   if (n.has("post_kick_steps")) {
     const JsonNode v = n.at("post_kick_steps");
     k->post_kick_steps = v.integer();

@@ -26,6 +26,7 @@ SoccerTask::SoccerTask(const CharacterModel& model, SoccerControllerDef def, Soc
       ball_(ball),
       target_W_(target_W),
       kick_distance_(kick_distance),
+      legs_(find_leg_joints(model, "soccer task")),
       approach_ctl_(def_.approach, ball),
       kick_(def_.kick) {
   for (int b = 0; b < static_cast<int>(model_.bodies.size()); ++b) {
@@ -52,18 +53,18 @@ bool SoccerTask::leg_touches_ball(const CharacterState& s, Side leg) const {
   return false;
 }
 
-Side SoccerTask::kick_leg(const ApproachOutput& a, const CharacterState& s, const WalkController& walk) const {
+Side SoccerTask::kick_leg(const ApproachOutput& a, const CharacterState& s) const {
   if (def_.kick.leg == "left") return Side::kLeft;
   if (def_.kick.leg == "right") return Side::kRight;
   // auto: the foot whose lane is nearer the ball.
   const Eigen::Vector2d n(-a.line_W.y(), a.line_W.x());
   auto lane_error = [&](Side side) {
-    return std::abs((a.aim_ball_W - s.joints[walk.ankle_joint(side)].anchor_W.head<2>()).dot(n));
+    return std::abs((a.aim_ball_W - s.joints[legs_.ankle_of(side)].anchor_W.head<2>()).dot(n));
   };
   return lane_error(Side::kLeft) < lane_error(Side::kRight) ? Side::kLeft : Side::kRight;
 }
 
-WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, const WalkController& walk) {
+WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, const GaitStatus& walk) {
   const double t = s.time;
   const Eigen::Vector2d p_com = s.p_WCom.head<2>();
   const double heading = heading_of(s.bodies[model_.root].q_WB);
@@ -76,16 +77,16 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
                                    lane_offset(), phase_ != TaskPhase::kDribble, phase_ == TaskPhase::kApproach);
   const Eigen::Vector2d g = approach_.line_W;
   const Eigen::Vector2d n(-g.y(), g.x());
-  const Side swing = walk.swing_side();
+  const Side swing = walk.swing;
   // The swing foot's lateral direction: left of the heading the walk steers to.
-  const Eigen::Vector2d left(-std::sin(walk.heading_reference()), std::cos(walk.heading_reference()));
+  const Eigen::Vector2d left(-std::sin(walk.heading_reference), std::cos(walk.heading_reference));
 
   // Kicks, and the dribble's taps when they are gentle kicks.
   const bool striker = skill_ == SoccerSkill::kKick || (skill_ == SoccerSkill::kDribble && def_.dribble.kick_taps);
   // Touch-down: the step that just began may become a kick or a tap.
-  if (walk.steps_taken() != last_steps_) {
+  if (walk.steps_taken != last_steps_) {
     const bool first = last_steps_ < 0;
-    last_steps_ = walk.steps_taken();
+    last_steps_ = walk.steps_taken;
     tap_this_step_ = false;
     if (kick_.active()) {
       kick_.end();
@@ -95,7 +96,7 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
       } else if (kicked_) {
         phase_ = TaskPhase::kRecover;
         recover_steps_left_ = def_.kick.post_kick_steps;
-        done_heading_ = walk.heading_reference();
+        done_heading_ = walk.heading_reference;
       } else {
         phase_ = TaskPhase::kApproach;  // the kick missed: try again
       }
@@ -108,7 +109,7 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
       phase_ = TaskPhase::kApproach;
     }
     stride_scale_ = 1.0;
-    const Eigen::Vector2d stance_ankle_now = s.joints[walk.ankle_joint(walk.stance())].anchor_W.head<2>();
+    const Eigen::Vector2d stance_ankle_now = s.joints[legs_.ankle_of(walk.stance)].anchor_W.head<2>();
     if (last_stance_ankle_W_) {
       const double length = (stance_ankle_now - *last_stance_ankle_W_).dot(g);
       if (length > 0.15 && length < 0.9) step_length_ += 0.3 * (length - step_length_);
@@ -123,13 +124,13 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
     const double w = def_.kick.paced_step_weight;
     const double next_step = w * paced + (1.0 - w) * step_length_;
     if (!first && phase_ != TaskPhase::kDone && phase_ != TaskPhase::kRecover) {
-      const Eigen::Vector2d stance_ankle = s.joints[walk.ankle_joint(walk.stance())].anchor_W.head<2>();
-      const Eigen::Vector2d swing_ankle = s.joints[walk.ankle_joint(swing)].anchor_W.head<2>();
+      const Eigen::Vector2d stance_ankle = s.joints[legs_.ankle_of(walk.stance)].anchor_W.head<2>();
+      const Eigen::Vector2d swing_ankle = s.joints[legs_.ankle_of(swing)].anchor_W.head<2>();
       const Eigen::Vector2d b = ball.p_WBl.head<2>();
       const double ahead = (b - stance_ankle).dot(g);
       const double lateral = (b - swing_ankle).dot(n);
       // "auto" kicks with whichever leg is about to swing.
-      const bool kicker_swings = def_.kick.leg == "auto" || swing == kick_leg(approach_, s, walk);
+      const bool kicker_swings = def_.kick.leg == "auto" || swing == kick_leg(approach_, s);
       const bool well_aligned = approach_.aligned && std::abs(approach_.cross) < def_.kick.max_cross_error &&
                                 std::abs(approach_.heading_error) < def_.kick.max_heading_error;
       if (striker && !kicked_ && !finished_ && well_aligned && kicker_swings &&
@@ -151,7 +152,7 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
         // A centred strike sends the ball a little inward of the foot (measured):
         // the strike point is chosen from where a centred strike would send it.
         const double inward = swing == Side::kRight ? def_.kick.inward_launch_bias : -def_.kick.inward_launch_bias;
-        k.strike = choose_strike_point(b, ball_.radius, walk.heading_reference() + inward, target_W_,
+        k.strike = choose_strike_point(b, ball_.radius, walk.heading_reference + inward, target_W_,
                                        def_.kick.strike_offset_per_rad, def_.kick.max_strike_offset);
         kicks_.push_back(k);
         phase_ = TaskPhase::kKick;
@@ -159,7 +160,7 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
                  ahead < 4.0) {
         // Stride adjustment: time the steps so that a foot lands with the ball
         // in the window ahead of it while the kicking leg is the one to swing.
-        const Side kicker = def_.kick.leg == "auto" ? swing : kick_leg(approach_, s, walk);
+        const Side kicker = def_.kick.leg == "auto" ? swing : kick_leg(approach_, s);
         const double target = 0.5 * (def_.kick.window.x() + def_.kick.window.y());
         // The foot now swinging lands next; it is the support foot unless it kicks.
         const bool lands_as_support = swing != kicker || def_.kick.leg == "auto";
@@ -210,7 +211,7 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
       ++re_approaches_;
     }
   }
-  if (phase_ == TaskPhase::kDone && !done_heading_) done_heading_ = walk.heading_reference();
+  if (phase_ == TaskPhase::kDone && !done_heading_) done_heading_ = walk.heading_reference;
 
   WalkCommand c;
   c.ball_step = tap_this_step_ || phase_ == TaskPhase::kKick;
@@ -220,7 +221,7 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
   switch (phase_) {
     case TaskPhase::kDone:
     case TaskPhase::kRecover:
-      c.heading = done_heading_ ? *done_heading_ : walk.heading_reference();
+      c.heading = done_heading_ ? *done_heading_ : walk.heading_reference;
       c.speed = def_.kick.approach_speed;
       c.lateral_speed = 0.0;
       break;
@@ -230,7 +231,7 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
       const BodyState& toe = s.bodies[toe_body_[static_cast<int>(k.leg)]];
       const double error_y = (ball.p_WBl.head<2>() - toe.p_WB.head<2>()).dot(left) + k.strike.offset;
       const double error_rate_y = (ball.v_WBl.head<2>() - toe.v_WB.head<2>()).dot(left);
-      c.swing = kick_.adjust(walk.phase(), error_y, error_rate_y);
+      c.swing = kick_.adjust(walk.phase, error_y, error_rate_y);
       break;
     }
     case TaskPhase::kDribble:
@@ -246,7 +247,7 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
           // Aim the tapping toe at the ball's centre, across the line only as far as the limit.
           a.duration_scale = def_.dribble.tap_duration_scale;
           const Eigen::Vector2d toe = s.bodies[toe_body_[static_cast<int>(swing)]].p_WB.head<2>();
-          const StrikePoint strike = choose_strike_point(ball.p_WBl.head<2>(), ball_.radius, walk.heading_reference(),
+          const StrikePoint strike = choose_strike_point(ball.p_WBl.head<2>(), ball_.radius, walk.heading_reference,
                                                          target_W_, def_.kick.strike_offset_per_rad,
                                                          def_.kick.max_strike_offset);
           const double error_y = (ball.p_WBl.head<2>() - toe).dot(left) + strike.offset;
@@ -254,10 +255,8 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
                                   def_.dribble.tap_aim_limit);
         }
         if (t < boost_until_ && def_.dribble.boost_scale != 1.0) {
-          const PdGains& hip = walk.def().joint_gains[walk.hip_joint(swing)].gains;
-          const PdGains& knee = walk.def().joint_gains[walk.knee_joint(swing)].gains;
-          a.hip_gains = PdGains{hip.kp * def_.dribble.boost_scale, hip.kd * def_.dribble.boost_scale};
-          a.knee_gains = PdGains{knee.kp * def_.dribble.boost_scale, knee.kd * def_.dribble.boost_scale};
+          a.hip_gain_scale = GainScale{def_.dribble.boost_scale, def_.dribble.boost_scale};
+          a.knee_gain_scale = a.hip_gain_scale;
         }
         c.swing = a;
       }

@@ -12,11 +12,10 @@
 
 #include "soccerbiped/control/curve.hpp"
 #include "soccerbiped/control/pd_servo.hpp"
+#include "soccerbiped/control/side.hpp"
 
 namespace soccerbiped {
 
-enum class Side { kLeft = 0, kRight = 1 };
-inline Side other(Side s) { return s == Side::kLeft ? Side::kRight : Side::kLeft; }
 
 /// Linear balance feedback on one trajectory component:
 ///   Δθ = cd·clamp(d·a) + cv·clamp((v − v_des)·a)
@@ -93,7 +92,11 @@ struct SteeringDef {
   double swing_frame_lead = 0.4;         ///< swing targets lead the pelvis heading by ≤ this [rad]
 };
 
-/// Commanded footsteps (WalkCommand::footstep_C). The balance-feedback swing is
+/// Which balance strategy decides where and when the swing foot lands
+/// (BalanceStrategy): "simbicon", the seed's linear feedback on the swing hip.
+enum class BalanceStrategyKind { kSimbicon };
+
+/// Commanded footsteps under the simbicon strategy (WalkCommand::footstep_C). The balance-feedback swing is
 /// kept: a swing put on the request by leg IK lost balance within three steps.
 /// Length is bought with step time, T = (L − d₀ − lead)/v, from the COM's place
 /// d₀ and speed v at the step's start and where the foot lands ahead of the COM
@@ -152,6 +155,7 @@ struct WalkControllerDef {
   Side start_stance = Side::kLeft;
   double contact_force = 20.0;           ///< swing foot + toes vertical force that counts as a touch-down [N]
   SteeringDef steering;
+  BalanceStrategyKind balance = BalanceStrategyKind::kSimbicon;
   FootstepDef footstep;
   FelDef fel;
 };

@@ -42,6 +42,9 @@ class ScenarioRun {
   CharacterId character() const { return character_; }
   const CharacterState& state() const { return state_; }
   const WalkController& controller() const { return *controller_; }
+  /// The walk's memory (gait, learned tables, this tick's targets).
+  const WalkMemory& walk_memory() const { return walk_; }
+  WalkMemory& walk_memory() { return walk_; }
   const SoccerTask* task() const { return task_ ? &*task_ : nullptr; }
   std::optional<BallId> ball() const { return ball_; }
   const Goal* goal() const { return goal_ ? &*goal_ : nullptr; }
@@ -60,6 +63,7 @@ class ScenarioRun {
   std::unique_ptr<World> world_;
   CharacterId character_;
   std::unique_ptr<WalkController> controller_;
+  WalkMemory walk_;
   std::optional<SoccerTask> task_;
   std::optional<BallId> ball_;
   std::optional<Goal> goal_;

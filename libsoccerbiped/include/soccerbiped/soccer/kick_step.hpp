@@ -11,7 +11,7 @@
 #include <optional>
 
 #include "soccerbiped/soccer/soccer_controller_def.hpp"
-#include "soccerbiped/control/walk_controller.hpp"
+#include "soccerbiped/control/walk_command.hpp"
 
 namespace soccerbiped {
 

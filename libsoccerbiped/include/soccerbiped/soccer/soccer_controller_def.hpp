@@ -9,7 +9,9 @@
 
 #include <Eigen/Core>
 
-#include "soccerbiped/control/pd_servo.hpp"
+#include <optional>
+
+#include "soccerbiped/control/walk_command.hpp"
 
 namespace soccerbiped {
 
@@ -100,7 +102,9 @@ struct KickDef {
   double knee_bump = 0.8, knee_bump_phase = 0.45, knee_bump_width = 0.2;
   double knee_snap_phase = 0.5;    ///< from here the knee target is capped at knee_snap_max
   double knee_snap_max = 0.1;      ///< [rad]
-  std::vector<double> kick_knee_gains{450.0, 45.0};  ///< kp, kd during the strike
+  /// The swing knee's gains during the strike, on the walk's (the default: the
+  /// walk's 450/45 N·m/rad).
+  GainScale kick_knee_gain_scale{1.0, 1.0};
   /// Coronal aim: hip roll per metre of foot-to-strike-point lateral error, and its limit.
   double aim_gain = 4.0, aim_limit = 0.25;
   /// Look-ahead of the aim [s]: the error aimed at is e + lead·de/dt, so the
@@ -116,8 +120,10 @@ struct KickDef {
   /// Stride adjustment predicts the next step as this share of "current pace ×
   /// last step time" plus the rest of the running mean step length [0, 1].
   double paced_step_weight = 1.0;
-  /// After the ball leaves the foot: plain walking targets with these gains until touch-down.
-  PdGains post_hip{800.0, 60.0}, post_knee{600.0, 40.0};
+  /// After the ball leaves the foot: plain walking targets with the swing hip's
+  /// and knee's gains scaled so until touch-down (the default: 800/60 on the
+  /// walk's 300/30 hip, 600/40 on its 450/45 knee).
+  GainScale post_hip_gain_scale{8.0 / 3.0, 2.0}, post_knee_gain_scale{4.0 / 3.0, 8.0 / 9.0};
   int post_kick_steps = 3;         ///< walking steps counted as recovery
   /// Kicks allowed: a ball that stops short of the goal is approached and kicked again.
   int attempts = 3;

@@ -18,7 +18,9 @@
 #include "soccerbiped/soccer/kick_step.hpp"
 #include "soccerbiped/soccer/soccer_controller_def.hpp"
 #include "soccerbiped/soccer/strike_aim.hpp"
-#include "soccerbiped/control/walk_controller.hpp"
+#include "soccerbiped/control/gait_status.hpp"
+#include "soccerbiped/control/leg_joints.hpp"
+#include "soccerbiped/control/walk_command.hpp"
 
 namespace soccerbiped {
 
@@ -49,9 +51,8 @@ class SoccerTask {
   SoccerTask(const CharacterModel& model, SoccerControllerDef def, SoccerSkill skill, const BallParams& ball,
              const Eigen::Vector2d& target_W, std::optional<double> kick_distance = std::nullopt);
 
-  /// The command for this tick. `walk` is the controller the command goes to
-  /// (read for stance, phase, steps and its gains).
-  WalkCommand update(const CharacterState& character, const BallState& ball, const WalkController& walk);
+  /// The command for this tick. `walk` is the status of the walk the command goes to.
+  WalkCommand update(const CharacterState& character, const BallState& ball, const GaitStatus& walk);
 
   /// After a goal (or when the task is over otherwise): keep walking ahead, no more kicks.
   void finish() {
@@ -86,7 +87,7 @@ class SoccerTask {
  private:
   bool leg_touches_ball(const CharacterState& s, Side leg) const;
   double lane_offset() const;
-  Side kick_leg(const ApproachOutput& a, const CharacterState& s, const WalkController& walk) const;
+  Side kick_leg(const ApproachOutput& a, const CharacterState& s) const;
 
   CharacterModel model_;
   SoccerControllerDef def_;
@@ -95,6 +96,7 @@ class SoccerTask {
   Eigen::Vector2d target_W_;
   std::optional<AimWindow> mouth_;
   std::optional<double> kick_distance_;
+  LegJoints legs_;
   BallApproach approach_ctl_;
   KickStep kick_;
   ApproachOutput approach_;

@@ -1,0 +1,57 @@
+#pragma once
+/// @file
+/// What a program or a skill asks of the walk each tick: speed, heading,
+/// sideways speed, a footstep, and changes to the current swing.
+
+#include <optional>
+
+#include <Eigen/Core>
+
+namespace soccerbiped {
+
+/// Multiplies a servo's gains (1: the walk's own; 2: twice as stiff).
+struct GainScale {
+  double kp = 1.0;  ///< on kp [1]
+  double kd = 1.0;  ///< on kd [1]
+};
+
+/// Changes a skill (kick, tap) makes to the current swing, on top of the
+/// walking targets and their balance feedback. Angles in rad, this tick.
+struct SwingAdjust {
+  double hip_pitch = 0.0;   ///< added to the swing hip's sagittal target (− = flex, leg forward)
+  double hip_roll = 0.0;    ///< about the heading frame's x: + moves the swing foot left (+y_C)
+  double knee = 0.0;        ///< added to the swing knee target (+ = flex)
+  std::optional<double> knee_max;  ///< caps the swing knee target (a snap to extension)
+  /// Scale the swing hip's / knee's gains (relative to the walk's, so a
+  /// low-gain walk kicks with low gains too).
+  std::optional<GainScale> hip_gain_scale, knee_gain_scale;
+  /// Multiplies the step duration (0.8: a 20% faster swing); read every tick.
+  double duration_scale = 1.0;
+  /// Never switch stance on time alone while the swing foot is in the air (up
+  /// to 1.5 T): a kick's follow-through must touch down first.
+  bool wait_for_touchdown = false;
+  /// Keep the torso control on the stance hip even when no foot carries load
+  /// (a vigorous kick can lift the body for a moment).
+  bool torso_without_load = false;
+};
+
+/// Walk targets set by a program or a higher-level skill.
+struct WalkCommand {
+  double speed = 0.9;     ///< forward speed [m/s]
+  double heading = 0.0;   ///< direction to face and walk [rad], about world z
+  /// Sideways velocity to walk with [m/s], character frame, + = left: the
+  /// coronal balance feedback then regulates v_y − lateral_speed.
+  double lateral_speed = 0.0;
+  /// Where the swing ankle should land, relative to the stance ankle, in the
+  /// (swing) character frame: x forward, y left [m]. How the walk gets there is
+  /// its balance strategy's business (SimbiconBalance: the step's time and a
+  /// learned swing-hip roll). Set it at the step's start and keep it to touch-down.
+  std::optional<Eigen::Vector2d> footstep_C;
+  /// Skill changes to the current swing (empty: plain walking).
+  std::optional<SwingAdjust> swing;
+  /// This step's swing plays the ball (a tap or a kick): with ball-aware
+  /// learning (FelDef::ball_aware) it learns in tables of their own.
+  bool ball_step = false;
+};
+
+}  // namespace soccerbiped
