@@ -19,9 +19,12 @@ add_executable(soccerbiped_unit_tests
   unit/test_registry.cpp
   unit/test_run_plot.cpp
   unit/test_soccer.cpp
-  unit/test_statistics.cpp)
+  unit/test_statistics.cpp
+  unit/test_walk_stages.cpp
+  support/state_builder.cpp)
 target_link_libraries(soccerbiped_unit_tests PRIVATE soccerbiped_test_main SoccerBiped::core soccerbiped_program_support
   nlohmann_json::nlohmann_json)
+target_include_directories(soccerbiped_unit_tests PRIVATE support)
 target_compile_definitions(soccerbiped_unit_tests PRIVATE
   SOCCERBIPED_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/libsoccerbiped/data")
 catch_discover_tests(soccerbiped_unit_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit)

@@ -59,6 +59,11 @@ std::vector<PdGains> holding_gains(const CharacterModel& model) {
   return gains;
 }
 
+Eigen::Vector3d hold_pd_torque(const PdGains& gains, const Eigen::Quaterniond& q_PC, const Eigen::Vector3d& w_PC_P,
+                               const Eigen::Quaterniond& q_PC_des) {
+  return gains.kp * rotation_error(q_PC, q_PC_des) - gains.kd * w_PC_P;
+}
+
 void hold_pose_torques(const CharacterModel& model, const CharacterState& state,
                        const CharacterPose& target, const std::vector<PdGains>& gains,
                        std::vector<Eigen::Vector3d>* tau_W) {
@@ -67,7 +72,7 @@ void hold_pose_torques(const CharacterModel& model, const CharacterState& state,
     const JointDef& joint = model.joints[j];
     const Eigen::Quaterniond q_des = joint_rotation(joint, target.joint_coordinates[j]);
     const Eigen::Vector3d tau_P =
-        pd_torque(gains[j], state.joints[j].q_PC, state.joints[j].w_PC_P, q_des);
+        hold_pd_torque(gains[j], state.joints[j].q_PC, state.joints[j].w_PC_P, q_des);
     (*tau_W)[j] = state.bodies[joint.parent].q_WB * tau_P;
   }
 }

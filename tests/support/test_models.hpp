@@ -27,6 +27,12 @@ CharacterPose mid_range_pose(const CharacterModel& model);
 /// light feet and toes, whose explicit-PD limit is kd·dt/I < 2.
 std::vector<PdGains> holding_gains(const CharacterModel& model);
 
+/// A plain quaternion PD torque in the parent frame [N·m]:
+/// kp·log(q_PC_des·q_PC⁻¹) − kd·ω_PC_P (what the tests hold poses with; the
+/// walk's own servos are ServoBank's).
+Eigen::Vector3d hold_pd_torque(const PdGains& gains, const Eigen::Quaterniond& q_PC, const Eigen::Vector3d& w_PC_P,
+                               const Eigen::Quaterniond& q_PC_des);
+
 /// PD torques [N·m], W, holding `target` (joint coordinates), one per joint.
 void hold_pose_torques(const CharacterModel& model, const CharacterState& state,
                        const CharacterPose& target, const std::vector<PdGains>& gains,

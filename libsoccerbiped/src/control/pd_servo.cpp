@@ -12,11 +12,6 @@ Eigen::Vector3d rotation_error(const Eigen::Quaterniond& from, const Eigen::Quat
   return (2.0 * std::atan2(s, e.w()) / s) * e.vec();
 }
 
-Eigen::Vector3d pd_torque(const PdGains& gains, const Eigen::Quaterniond& q_PC,
-                          const Eigen::Vector3d& w_PC_P, const Eigen::Quaterniond& q_PC_des,
-                          const Eigen::Vector3d& w_PC_des_P) {
-  return gains.kp * rotation_error(q_PC, q_PC_des) + gains.kd * (w_PC_des_P - w_PC_P);
-}
 
 }  // namespace soccerbiped
 

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// Proportional-derivative joint servo on relative orientations, in an
-/// explicit and a stable (implicit-damping) form.
+/// The parts of a proportional-derivative servo on orientations: gains, the
+/// orientation error, and the stable (implicit-damping) law along one axis.
+/// ServoBank runs them.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -23,14 +24,6 @@ enum class PdMode {
 /// Rotation vector of the shortest rotation taking `from` to `to`, in the
 /// frame both are expressed in: log(to · from⁻¹) [rad].
 Eigen::Vector3d rotation_error(const Eigen::Quaterniond& from, const Eigen::Quaterniond& to);
-
-/// Quaternion PD torque in the parent frame P [N·m]:
-///   τ_P = kp · log(q_PC_des · q_PC⁻¹) + kd · (ω_des_P − ω_PC_P).
-/// Applied +τ on the child and −τ on the parent (World::add_joint_torques,
-/// after rotating to W), it drives the child toward q_PC_des.
-Eigen::Vector3d pd_torque(const PdGains& gains, const Eigen::Quaterniond& q_PC,
-                          const Eigen::Vector3d& w_PC_P, const Eigen::Quaterniond& q_PC_des,
-                          const Eigen::Vector3d& w_PC_des_P = Eigen::Vector3d::Zero());
 
 /// Stable PD along one axis with effective inertia `inertia` [kg·m²]: the
 /// torque τ that satisfies τ = kp·(e − dt·ω⁺) + kd·(ω_des − ω⁺) with
