@@ -50,9 +50,16 @@ add_library(soccerbiped_core
   src/soccer/soccer_controller_loader.cpp
   src/soccer/soccer_task.cpp
   src/soccer/strike_aim.cpp
+  src/sim/ball_recorder.cpp
+  src/sim/command_schedule.cpp
   src/sim/fall_detector.cpp
+  src/sim/kick_recorder.cpp
+  src/sim/report_json.cpp
+  src/sim/scenario.cpp
   src/sim/scenario_run.cpp
-  src/sim/walk_scenario.cpp
+  src/sim/termination.cpp
+  src/sim/trace_writer.cpp
+  src/sim/walk_recorder.cpp
   ${SB_EMBEDDED_SOURCES})
 add_library(SoccerBiped::core ALIAS soccerbiped_core)
 set_target_properties(soccerbiped_core PROPERTIES EXPORT_NAME core OUTPUT_NAME soccerbiped)

@@ -12,6 +12,7 @@
 #include "soccerbiped_programs/cli_values.hpp"
 #include "soccerbiped/model/data_error.hpp"
 #include "soccerbiped_programs/run_plot.hpp"
+#include "soccerbiped/sim/report_json.hpp"
 #include "soccerbiped/soccer/soccer_controller_loader.hpp"
 #include "soccerbiped/control/walk_controller_loader.hpp"
 #include "soccerbiped_builtin_backends.hpp"
@@ -33,7 +34,7 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--svg", o.svg, "write a top-down SVG plot of the run to FILE");
 }
 
-void apply_common_options(const CommonOptions& o, WalkScenario* s) {
+void apply_common_options(const CommonOptions& o, Scenario* s) {
   if (!builtin_backends().contains(o.backend))
     throw DataError("--backend", o.backend,
                     fmt::format("unknown backend (built: {})", fmt::join(builtin_backends().names(), ", ")));
@@ -77,7 +78,7 @@ void add_learning_options(CLI::App& app, LearningOptions& o) {
   app.add_option("--fel-save", o.fel_save, "write the learned tables at the end (JSON)");
 }
 
-void apply_learning_options(const LearningOptions& o, WalkScenario* s) {
+void apply_learning_options(const LearningOptions& o, Scenario* s) {
   if (o.fel == "on") s->fel = true;
   else if (o.fel == "off") s->fel = false;
   else if (!o.fel.empty()) throw DataError("--fel", o.fel, "expected on or off");
@@ -102,7 +103,7 @@ void add_walk_options(CLI::App& app, WalkOptions& o) {
       ->capture_default_str();
 }
 
-void apply_walk_options(const CLI::App& app, const WalkOptions& o, WalkScenario* s) {
+void apply_walk_options(const CLI::App& app, const WalkOptions& o, Scenario* s) {
   if (app.count("--speed")) s->speed = require_finite(o.speed, "--speed");
   s->command.heading = require_finite(o.heading, "--heading");
   const auto heading_in_range = [](double h, const std::string& text, const char* option) {
@@ -154,7 +155,7 @@ void add_soccer_options(CLI::App& app, SoccerOptions& o, bool kick) {
   }
 }
 
-void apply_soccer_options(const CommonOptions& c, const SoccerOptions& o, ScenarioSkill skill, WalkScenario* s) {
+void apply_soccer_options(const CommonOptions& c, const SoccerOptions& o, ScenarioSkill skill, Scenario* s) {
   const bool kick = skill == ScenarioSkill::kKick;
   s->skill = skill;
   s->name = kick ? "kick" : "dribble";
@@ -217,7 +218,7 @@ int finish(const CommonOptions& o, const ScenarioReport& r) {
                  r.ball->max_distance_from_com, r.ball->mean_speed_after_first_touch, r.ball->max_speed);
   if (r.kick)
     std::fprintf(stderr, "kick: %s foot at %.2f s, foot %.2f m/s, ball %.2f m/s, direction %.3f rad, rest distance %s\n",
-                 r.kick->leg.c_str(), r.kick->time, r.kick->foot_speed, r.kick->ball_speed, r.kick->launch_direction,
+                 r.kick->leg == Side::kLeft ? "left" : "right", r.kick->contact_time.value_or(0.0), r.kick->foot_speed, r.kick->ball_speed, r.kick->launch_direction,
                  r.kick->rest_distance ? fmt::format("{:.2f} m", *r.kick->rest_distance).c_str() : "-");
   if (r.goal)
     std::fprintf(stderr, "goal: %s%s\n", r.goal->scored ? fmt::format("scored at {:.2f} s", *r.goal->time).c_str() : "not scored",

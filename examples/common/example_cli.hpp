@@ -7,7 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "soccerbiped/sim/walk_scenario.hpp"
+#include "soccerbiped/sim/scenario.hpp"
+#include "soccerbiped/sim/report.hpp"
 
 namespace soccerbiped::examples {
 
@@ -54,7 +55,7 @@ struct WalkOptions {
 void add_common_options(CLI::App& app, CommonOptions& o);
 
 /// Fills the scenario fields the shared options define; throws DataError for bad values.
-void apply_common_options(const CommonOptions& o, WalkScenario* scenario);
+void apply_common_options(const CommonOptions& o, Scenario* scenario);
 
 /// Adds the soccer options; `kick` adds --target and --distance.
 void add_soccer_options(CLI::App& app, SoccerOptions& o, bool kick);
@@ -63,19 +64,19 @@ void add_soccer_options(CLI::App& app, SoccerOptions& o, bool kick);
 void add_learning_options(CLI::App& app, LearningOptions& o);
 
 /// Fills the scenario's gain scale and learning settings; throws DataError for bad values.
-void apply_learning_options(const LearningOptions& o, WalkScenario* s);
+void apply_learning_options(const LearningOptions& o, Scenario* s);
 
 /// Adds the walk options (--speed, --heading, --turn, --speed-at,
 /// --sideways-at, --footstep, --footsteps-from).
 void add_walk_options(CLI::App& app, WalkOptions& o);
 
 /// Fills the walk targets; throws DataError for bad values.
-void apply_walk_options(const CLI::App& app, const WalkOptions& o, WalkScenario* s);
+void apply_walk_options(const CLI::App& app, const WalkOptions& o, Scenario* s);
 
 /// Fills the soccer part of the scenario: skill, ball, goal (defaults from
 /// DESIGN.md and the issue: dribble ball 1.5 m ahead, goal 20 m beyond it;
 /// kick ball 3 m ahead, goal 11 m beyond it), skill file from --controller.
-void apply_soccer_options(const CommonOptions& c, const SoccerOptions& o, ScenarioSkill skill, WalkScenario* s);
+void apply_soccer_options(const CommonOptions& c, const SoccerOptions& o, ScenarioSkill skill, Scenario* s);
 
 /// Writes the report (to stdout for "-", else to the file) and a human summary
 /// on stderr; returns the exit status (0 success, 1 failure).

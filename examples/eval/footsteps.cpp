@@ -13,7 +13,10 @@
 
 #include "families.hpp"
 #include "soccerbiped/model/data_error.hpp"
-#include "soccerbiped/sim/walk_scenario.hpp"
+#include "soccerbiped/sim/scenario.hpp"
+#include "soccerbiped/sim/report_json.hpp"
+#include "soccerbiped/sim/scenario_run.hpp"
+#include "soccerbiped/sim/report.hpp"
 
 namespace soccerbiped::eval {
 namespace {
@@ -32,7 +35,7 @@ struct FootstepRanges {
 
 TrialResult run_trial(const FootstepRanges& g, const TrialInput& in) {
   // The draw order is part of the reproducibility contract: never reorder.
-  WalkScenario s;
+  Scenario s;
   s.name = "footsteps";
   s.backend = in.backend;
   s.duration = g.duration;
@@ -47,7 +50,7 @@ TrialResult run_trial(const FootstepRanges& g, const TrialInput& in) {
                        g.width.upper);
     s.footstep_plan.emplace_back(length, width);
   }
-  const ScenarioReport r = run_walk_scenario(s, *in.backends);
+  const ScenarioReport r = run_scenario(s, *in.backends);
 
   std::vector<double> misses;  // [m], in plan order
   for (const Footstep& f : r.footsteps)
@@ -97,7 +100,7 @@ TrialFn configure(const RangesSection& s, const RunSettings& settings) {
   g.length_change = s.range("length_change", -0.5, 0.5);
   g.width_change = s.range("width_change", -0.3, 0.3);
   g.tolerance = s.positive("tolerance");
-  // Steps start after 5 s (WalkScenario::footstep_plan_start) and take 0.45-0.7 s.
+  // Steps start after 5 s (Scenario::footstep_plan_start) and take 0.45-0.7 s.
   const double needed = 5.0 + 0.75 * g.steps;
   if (g.duration < needed) {
     const std::string reason = fmt::format("{} s is too short for {} steps (at least {} s)", g.duration, g.steps, needed);

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "soccerbiped/sim/report_json.hpp"
 #include "families.hpp"
 #include "pushed_walk.hpp"
 #include "soccerbiped/model/data_error.hpp"

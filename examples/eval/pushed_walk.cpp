@@ -1,3 +1,4 @@
+#include "soccerbiped/sim/scenario_run.hpp"
 #include "pushed_walk.hpp"
 
 #include <cmath>
@@ -7,7 +8,7 @@
 namespace soccerbiped::eval {
 
 PushedWalkRun run_pushed_walk(const PushedWalk& w, const BackendRegistry& backends) {
-  WalkScenario s;
+  Scenario s;
   s.name = w.name;
   s.backend = w.backend;
   s.duration = w.duration;
@@ -15,7 +16,7 @@ PushedWalkRun run_pushed_walk(const PushedWalk& w, const BackendRegistry& backen
   const Eigen::Vector3d force_W(w.force * std::cos(w.direction), w.force * std::sin(w.direction), 0.0);
   if (w.force > 0) s.pushes.push_back({w.push_start, w.push_duration, force_W});
   s.blow_up_is_error = false;  // a blown-up trial is recorded as a failure; the batch goes on
-  PushedWalkRun run{run_walk_scenario(s, backends), ""};
+  PushedWalkRun run{run_scenario(s, backends), ""};
   // fmt's "{}" prints the shortest text that reads back as the same double.
   run.replay = fmt::format("soccerbiped-walk --backend {} --duration {} --seed {}", w.backend, w.duration, w.seed);
   if (w.force > 0)

@@ -7,7 +7,8 @@
 #include <string>
 
 #include "soccerbiped/world/backend_registry.hpp"
-#include "soccerbiped/sim/walk_scenario.hpp"
+#include "soccerbiped/sim/scenario.hpp"
+#include "soccerbiped/sim/report.hpp"
 
 namespace soccerbiped::eval {
 

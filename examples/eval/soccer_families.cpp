@@ -9,7 +9,10 @@
 #include <fmt/format.h>
 
 #include "families.hpp"
-#include "soccerbiped/sim/walk_scenario.hpp"
+#include "soccerbiped/sim/scenario.hpp"
+#include "soccerbiped/sim/report_json.hpp"
+#include "soccerbiped/sim/scenario_run.hpp"
+#include "soccerbiped/sim/report.hpp"
 
 namespace soccerbiped::eval {
 namespace {
@@ -35,7 +38,7 @@ Eigen::Vector2d polar(double r, double angle) { return {r * std::cos(angle), r *
 
 TrialResult run_soccer(const std::string& family, ScenarioSkill skill, const SoccerSetup& set, double duration,
                        const TrialInput& in) {
-  WalkScenario s;
+  Scenario s;
   s.name = family;
   s.skill = skill;
   s.backend = in.backend;
@@ -55,7 +58,7 @@ TrialResult run_soccer(const std::string& family, ScenarioSkill skill, const Soc
     where = fmt::format("--goal {},{} --goal-width {}", set.goal_W.x(), set.goal_W.y(), set.goal_width);
   }
   s.blow_up_is_error = false;  // a blown-up trial is recorded as a failure; the batch goes on
-  const ScenarioReport r = run_walk_scenario(s, *in.backends);
+  const ScenarioReport r = run_scenario(s, *in.backends);
   TrialResult out;
   out.params = {{"ball", {set.ball_W.x(), set.ball_W.y()}},
                 {"ball_velocity", {set.ball_v_W.x(), set.ball_v_W.y()}},

@@ -11,7 +11,9 @@
 #include "families.hpp"
 #include "pushed_walk.hpp"
 #include "soccerbiped/model/data_error.hpp"
-#include "soccerbiped/sim/walk_scenario.hpp"
+#include "soccerbiped/sim/scenario.hpp"
+#include "soccerbiped/sim/report_json.hpp"
+#include "soccerbiped/sim/report.hpp"
 #include "summary.hpp"
 
 namespace soccerbiped::eval {

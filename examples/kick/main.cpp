@@ -3,6 +3,7 @@
 // 1 the task failed, 2 bad input.
 
 #include "example_cli.hpp"
+#include "soccerbiped/sim/scenario_run.hpp"
 #include "soccerbiped_builtin_backends.hpp"
 
 int main(int argc, char** argv) {
@@ -17,11 +18,11 @@ int main(int argc, char** argv) {
   examples::add_learning_options(app, learning);
 
   return examples::guarded_main(app, argc, argv, [&] {
-    WalkScenario s;
+    Scenario s;
     s.skill = ScenarioSkill::kKick;
     examples::apply_common_options(common, &s);
     examples::apply_soccer_options(common, soccer, ScenarioSkill::kKick, &s);
     examples::apply_learning_options(learning, &s);
-    return examples::finish(common, run_walk_scenario(s, builtin_backends()));
+    return examples::finish(common, run_scenario(s, builtin_backends()));
   });
 }

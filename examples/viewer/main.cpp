@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
     const std::vector<std::string> walk_only = {"--speed", "--heading", "--turn", "--speed-at", "--sideways-at"};
     const std::vector<std::string> soccer_only = {"--ball", "--goal", "--goal-width", "--walk-controller"};
     const std::vector<std::string> kick_only = {"--target", "--distance"};
-    WalkScenario& s = view.scenario;
+    Scenario& s = view.scenario;
     if (scenario == "walk") {
       reject(app, soccer_only, "only for --scenario dribble or kick");
       reject(app, kick_only, "only for --scenario kick");

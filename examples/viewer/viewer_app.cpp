@@ -59,7 +59,7 @@ class Source {
 
 class Simulation final : public Source {
  public:
-  Simulation(const WalkScenario& scenario, const BackendRegistry& backends) : scenario_(scenario), backends_(backends) {
+  Simulation(const Scenario& scenario, const BackendRegistry& backends) : scenario_(scenario), backends_(backends) {
     reset();
   }
   double time() const override { return run_->time(); }
@@ -100,10 +100,14 @@ class Simulation final : public Source {
     return fmt::format("ball released at ({:.2f}, {:.2f}) at t = {:.2f} s", p_W.x(), p_W.y(), run_->time());
   }
 
-  ScenarioReport report() { return run_->report(); }
+  /// The report, after saving the learned tables if the scenario asks to.
+  ScenarioReport finish() {
+    if (!scenario_.fel_save_path.empty()) run_->save_fel(scenario_.fel_save_path);
+    return run_->report();
+  }
 
  private:
-  WalkScenario scenario_;
+  Scenario scenario_;
   const BackendRegistry& backends_;
   std::unique_ptr<ScenarioRun> run_;
   std::vector<Push> pushes_;  // the viewer's own, for the arrows
@@ -111,7 +115,7 @@ class Simulation final : public Source {
 
 class Replay final : public Source {
  public:
-  Replay(const Trace& trace, const WalkScenario& scenario) : trace_(trace) {
+  Replay(const Trace& trace, const Scenario& scenario) : trace_(trace) {
     model_ = scenario.character.bodies.empty() ? default_character() : scenario.character;
     if (scenario.goal) {
       const Eigen::Vector2d toward = scenario.ball ? scenario.ball->p_W : Eigen::Vector2d::Zero();
@@ -381,7 +385,7 @@ std::optional<ScenarioReport> run_viewer(const ViewerOptions& o, const BackendRe
   } else {
     Interactive(o, *source, window, renderer).run();
   }
-  if (simulation) return simulation->report();
+  if (simulation) return simulation->finish();
   return std::nullopt;
 }
 

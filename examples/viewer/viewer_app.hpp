@@ -8,14 +8,16 @@
 #include <string>
 
 #include "soccerbiped/world/backend_registry.hpp"
-#include "soccerbiped/sim/walk_scenario.hpp"
+#include "soccerbiped/sim/scenario.hpp"
+#include "soccerbiped/sim/scenario_run.hpp"
+#include "soccerbiped/sim/report.hpp"
 #include "trace_replay.hpp"
 #include "view_camera.hpp"
 
 namespace soccerbiped::viewer {
 
 struct ViewerOptions {
-  WalkScenario scenario;              ///< what to run (a replay uses its goal and character to draw)
+  Scenario scenario;              ///< what to run (a replay uses its goal and character to draw)
   std::optional<Trace> replay;        ///< play this trace instead of running
   int width = 1280, height = 720;     ///< image size [px]
   /// Multisampling; -1: 4 offscreen, none in a window (Mesa's software

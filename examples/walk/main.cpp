@@ -2,6 +2,7 @@
 // Exit status: 0 no fall, 1 fell, 2 bad input.
 
 #include "example_cli.hpp"
+#include "soccerbiped/sim/scenario_run.hpp"
 #include "soccerbiped_builtin_backends.hpp"
 
 int main(int argc, char** argv) {
@@ -16,10 +17,10 @@ int main(int argc, char** argv) {
   examples::add_learning_options(app, learning);
 
   return examples::guarded_main(app, argc, argv, [&] {
-    WalkScenario s;
+    Scenario s;
     examples::apply_common_options(common, &s);
     examples::apply_walk_options(app, walk, &s);
     examples::apply_learning_options(learning, &s);
-    return examples::finish(common, run_walk_scenario(s, builtin_backends()));
+    return examples::finish(common, run_scenario(s, builtin_backends()));
   });
 }

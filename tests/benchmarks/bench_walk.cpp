@@ -18,7 +18,9 @@
 #include "soccerbiped/sim/fall_detector.hpp"
 #include "soccerbiped/control/walk_controller.hpp"
 #include "soccerbiped/control/walk_controller_loader.hpp"
-#include "soccerbiped/sim/walk_scenario.hpp"
+#include "soccerbiped/sim/scenario.hpp"
+#include "soccerbiped/sim/scenario_run.hpp"
+#include "soccerbiped/sim/report.hpp"
 #include "soccerbiped_builtin_backends.hpp"
 
 using namespace soccerbiped;
@@ -85,10 +87,10 @@ void BM_ScenarioPeakRss(benchmark::State& state) {
   for (auto _ : state) {
     baseline = child_peak_rss_kib([] {});
     peak = child_peak_rss_kib([&] {
-      WalkScenario s;
+      Scenario s;
       s.backend = backend;
       s.duration = 20.0;
-      if (run_walk_scenario(s, builtin_backends()).fell) std::exit(1);
+      if (run_scenario(s, builtin_backends()).fell) std::exit(1);
     });
   }
   if (peak < 0 || baseline < 0) state.SkipWithError("the scenario's child process failed");
@@ -102,10 +104,10 @@ void BM_WalkRealTimeFactor(benchmark::State& state) {
   const std::string backend = backend_arg(state);
   double rtf = 0;
   for (auto _ : state) {
-    WalkScenario s;
+    Scenario s;
     s.backend = backend;
     s.duration = 60.0;
-    const ScenarioReport r = run_walk_scenario(s, builtin_backends());
+    const ScenarioReport r = run_scenario(s, builtin_backends());
     rtf = r.real_time_factor;
     benchmark::DoNotOptimize(r.distance);
   }

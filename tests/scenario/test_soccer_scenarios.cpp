@@ -12,7 +12,8 @@
 #include "soccerbiped/sim/scenario_run.hpp"
 #include "soccerbiped/soccer/soccer_controller_loader.hpp"
 #include "soccerbiped/control/walk_controller_loader.hpp"
-#include "soccerbiped/sim/walk_scenario.hpp"
+#include "soccerbiped/sim/scenario.hpp"
+#include "soccerbiped/sim/report.hpp"
 #include "test_backends.hpp"
 
 using namespace soccerbiped;
@@ -21,8 +22,8 @@ using soccerbiped::testing::backends;
 
 namespace {
 
-WalkScenario kick(const std::string& backend, Eigen::Vector2d ball, Eigen::Vector2d goal) {
-  WalkScenario s;
+Scenario kick(const std::string& backend, Eigen::Vector2d ball, Eigen::Vector2d goal) {
+  Scenario s;
   s.name = "kick";
   s.skill = ScenarioSkill::kKick;
   s.backend = backend;
@@ -34,8 +35,8 @@ WalkScenario kick(const std::string& backend, Eigen::Vector2d ball, Eigen::Vecto
   return s;
 }
 
-WalkScenario dribble(const std::string& backend, Eigen::Vector2d ball, Eigen::Vector2d goal) {
-  WalkScenario s = kick(backend, ball, goal);
+Scenario dribble(const std::string& backend, Eigen::Vector2d ball, Eigen::Vector2d goal) {
+  Scenario s = kick(backend, ball, goal);
   s.name = "dribble";
   s.skill = ScenarioSkill::kDribble;
   s.duration = 60.0;
@@ -47,7 +48,7 @@ WalkScenario dribble(const std::string& backend, Eigen::Vector2d ball, Eigen::Ve
 TEST_CASE("the penalty kick: ball 3 m ahead, goal 11 m beyond it", "[scenario][soccer]") {
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);
-  const ScenarioReport r = run_walk_scenario(kick(backend, {3.0, 0.0}, {14.0, 0.0}), backends());
+  const ScenarioReport r = run_scenario(kick(backend, {3.0, 0.0}, {14.0, 0.0}), backends());
   CHECK_FALSE(r.fell);
   REQUIRE(r.kick);
   REQUIRE(r.goal);
@@ -57,7 +58,7 @@ TEST_CASE("the penalty kick: ball 3 m ahead, goal 11 m beyond it", "[scenario][s
   CHECK(r.kick->foot_speed > 2.0);
   // Still walking 3 s after the kick: the run lasted that long, steps were taken, no fall.
   CHECK(r.kick->walking_after);
-  CHECK(r.sim_time >= r.kick->time + 3.0 - 1e-9);
+  CHECK(r.sim_time >= r.kick->contact_time.value() + 3.0 - 1e-9);
   CHECK(r.success);
 }
 
@@ -71,7 +72,7 @@ TEST_CASE("kicks from varied starts score without a fall", "[scenario][soccer]")
   INFO("backend " << backend);
   int scored = 0;
   for (const auto& [ball, goal] : starts) {
-    const ScenarioReport r = run_walk_scenario(kick(backend, ball, goal), backends());
+    const ScenarioReport r = run_scenario(kick(backend, ball, goal), backends());
     INFO("ball " << ball.transpose() << " goal " << goal.transpose());
     CHECK_FALSE(r.fell);
     scored += r.success ? 1 : 0;
@@ -89,7 +90,7 @@ TEST_CASE("long kicks: the goal 20 m beyond the ball, ball faster than 8 m/s", "
   INFO("backend " << backend);
   std::vector<double> speeds;
   for (const auto& [ball, goal] : starts) {
-    const ScenarioReport r = run_walk_scenario(kick(backend, ball, goal), backends());
+    const ScenarioReport r = run_scenario(kick(backend, ball, goal), backends());
     INFO("ball " << ball.transpose() << " goal " << goal.transpose());
     CHECK_FALSE(r.fell);
     CHECK(r.success);
@@ -112,9 +113,9 @@ TEST_CASE("aimed kicks into a 2 m wide goal at 11 m", "[scenario][soccer]") {
   int hits = 0;
   std::vector<double> misses;  // |lateral miss| at the goal line; a ball that never gets there counts as far off
   for (const auto& [ball, goal] : starts) {
-    WalkScenario s = kick(backend, ball, goal);
+    Scenario s = kick(backend, ball, goal);
     s.goal->width = 2.0;
-    const ScenarioReport r = run_walk_scenario(s, backends());
+    const ScenarioReport r = run_scenario(s, backends());
     INFO("ball " << ball.transpose() << " goal " << goal.transpose());
     CHECK_FALSE(r.fell);
     hits += r.success ? 1 : 0;
@@ -131,12 +132,12 @@ TEST_CASE("open-field kicks of 5, 10 and 15 m stop within 20% of the commanded d
   INFO("backend " << backend);
   for (const double distance : {5.0, 10.0, 15.0}) {
     INFO("distance " << distance);
-    WalkScenario s = kick(backend, {3.0, 0.0}, {30.0, 0.0});
+    Scenario s = kick(backend, {3.0, 0.0}, {30.0, 0.0});
     s.goal.reset();
     s.kick_target_W = Eigen::Vector2d(30.0, 0.0);
     s.kick_distance = distance;
     s.duration = 40.0;
-    const ScenarioReport r = run_walk_scenario(s, backends());
+    const ScenarioReport r = run_scenario(s, backends());
     CHECK_FALSE(r.fell);
     REQUIRE(r.kick);
     REQUIRE(r.kick->rest_distance);
@@ -166,9 +167,9 @@ TEST_CASE("dribbles from varied starts score without a fall", "[scenario][soccer
   INFO("backend " << backend);
   int scored = 0, falls = 0;
   for (const Start& start : starts) {
-    WalkScenario sc = dribble(backend, start.ball, start.goal);
+    Scenario sc = dribble(backend, start.ball, start.goal);
     sc.seed = start.seed;
-    const ScenarioReport r = run_walk_scenario(sc, backends());
+    const ScenarioReport r = run_scenario(sc, backends());
     falls += r.fell ? 1 : 0;
     scored += r.success ? 1 : 0;
   }
@@ -182,7 +183,7 @@ TEST_CASE("dribbles from varied starts score without a fall", "[scenario][soccer
 TEST_CASE("the default dribble: ball 1.5 m ahead, goal 20 m beyond it", "[scenario][soccer]") {
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);
-  const ScenarioReport r = run_walk_scenario(dribble(backend, {1.5, 0.0}, {21.5, 0.0}), backends());
+  const ScenarioReport r = run_scenario(dribble(backend, {1.5, 0.0}, {21.5, 0.0}), backends());
   CHECK_FALSE(r.fell);
   REQUIRE(r.goal);
   CHECK(r.goal->scored);
@@ -196,11 +197,12 @@ TEST_CASE("the default dribble: ball 1.5 m ahead, goal 20 m beyond it", "[scenar
   // ball ever went, and forward (within 60 degrees of the goal line, +x).
   REQUIRE(r.tap_launches.size() >= 3);
   CHECK(static_cast<int>(r.tap_launches.size()) <= r.taps);
-  CHECK(r.tap_launches.front().time >= *r.ball->first_touch_time - 1e-9);
+  CHECK(r.tap_launches.front().contact_time.value() >= *r.ball->first_touch_time - 1e-9);
   for (std::size_t i = 0; i < r.tap_launches.size(); ++i) {
-    const TapReport& t = r.tap_launches[i];
-    INFO("tap " << i << " at " << t.time << " s");
-    if (i > 0) CHECK(t.time > r.tap_launches[i - 1].time);
+    const KickRecord& t = r.tap_launches[i];
+    REQUIRE(t.contact_time);
+    INFO("tap " << i << " at " << *t.contact_time << " s");
+    if (i > 0) CHECK(*t.contact_time > *r.tap_launches[i - 1].contact_time);
     CHECK(t.ball_speed > 0.5);
     CHECK(t.ball_speed <= r.ball->max_speed + 1e-9);
     CHECK(std::abs(t.launch_direction) < 1.05);
@@ -209,10 +211,10 @@ TEST_CASE("the default dribble: ball 1.5 m ahead, goal 20 m beyond it", "[scenar
 
   // With a finishing shot from 8 m the last touch is a kick: the ball is
   // struck harder than any tap and the goal comes sooner.
-  WalkScenario shoot = dribble(backend, {1.5, 0.0}, {21.5, 0.0});
+  Scenario shoot = dribble(backend, {1.5, 0.0}, {21.5, 0.0});
   shoot.soccer = default_dribble_controller();
   shoot.soccer->dribble.finish_distance = 8.0;
-  const ScenarioReport f = run_walk_scenario(shoot, backends());
+  const ScenarioReport f = run_scenario(shoot, backends());
   CHECK_FALSE(f.fell);
   REQUIRE(f.goal);
   CHECK(f.goal->scored);
@@ -227,10 +229,10 @@ TEST_CASE("the default dribble: ball 1.5 m ahead, goal 20 m beyond it", "[scenar
 TEST_CASE("a soccer run is deterministic", "[scenario][soccer]") {
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);
-  WalkScenario s = kick(backend, {3.0, 0.5}, {14.0, 1.0});
+  Scenario s = kick(backend, {3.0, 0.5}, {14.0, 1.0});
   s.duration = 6.0;
-  const ScenarioReport a = run_walk_scenario(s, backends());
-  const ScenarioReport b = run_walk_scenario(s, backends());
+  const ScenarioReport a = run_scenario(s, backends());
+  const ScenarioReport b = run_scenario(s, backends());
   REQUIRE(a.ball);
   REQUIRE(b.ball);
   CHECK(a.ball->end == b.ball->end);
@@ -253,7 +255,7 @@ TEST_CASE("ball-aware FEL learns ball steps and impacts apart and leaves a walk 
       for (int b = 0; b < fel.bins(); ++b) n += !fel.feedforward(c, (b + 0.5) / fel.bins()).isZero();
     return n;
   };
-  auto run_to_end = [&](WalkScenario s) {
+  auto run_to_end = [&](Scenario s) {
     auto run = std::make_unique<ScenarioRun>(s, backends());
     while (!run->finished()) run->step();
     REQUIRE_FALSE(run->report().fell);
@@ -261,7 +263,7 @@ TEST_CASE("ball-aware FEL learns ball steps and impacts apart and leaves a walk 
   };
 
   // Without a ball: the plain tables come out exactly as without ball awareness.
-  WalkScenario walk;
+  Scenario walk;
   walk.backend = backend;
   walk.duration = 10.0;
   walk.controller = def;
@@ -281,7 +283,7 @@ TEST_CASE("ball-aware FEL learns ball steps and impacts apart and leaves a walk 
   CHECK(learned(a, per_context, a.channels()) == 0);
 
   // Dribbling: the tap steps and the impacts fill tables of their own.
-  WalkScenario d = dribble(backend, {1.5, 0.0}, {21.5, 0.0});
+  Scenario d = dribble(backend, {1.5, 0.0}, {21.5, 0.0});
   d.duration = 20.0;
   d.controller = def;
   const auto dribbling = run_to_end(d);

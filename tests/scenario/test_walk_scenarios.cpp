@@ -12,7 +12,9 @@
 #include "soccerbiped/model/heading.hpp"
 #include "soccerbiped/sim/scenario_run.hpp"
 #include "soccerbiped/control/walk_controller_loader.hpp"
-#include "soccerbiped/sim/walk_scenario.hpp"
+#include "soccerbiped/sim/scenario.hpp"
+#include "soccerbiped/sim/report_json.hpp"
+#include "soccerbiped/sim/report.hpp"
 #include "test_backends.hpp"
 
 using namespace soccerbiped;
@@ -21,8 +23,8 @@ using soccerbiped::testing::backends;
 
 namespace {
 
-WalkScenario walk(const std::string& backend, double duration) {
-  WalkScenario s;
+Scenario walk(const std::string& backend, double duration) {
+  Scenario s;
   s.backend = backend;
   s.duration = duration;
   return s;
@@ -53,7 +55,7 @@ double median(std::vector<double> v) {
 TEST_CASE("the default walk goes 120 s without falling", "[scenario]") {
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);
-  const ScenarioReport r = run_walk_scenario(walk(backend, 120.0), backends());
+  const ScenarioReport r = run_scenario(walk(backend, 120.0), backends());
   CHECK_FALSE(r.fell);
   CHECK(r.sim_time == Approx(120.0));
   CHECK(r.steps_taken > 200);
@@ -64,9 +66,9 @@ TEST_CASE("commanded speeds are met within 10 percent", "[scenario]") {
   const std::string backend = GENERATE(from_range(backend_names()));
   const double speed = GENERATE(0.5, 1.0, 1.3);
   INFO("backend " << backend << ", speed " << speed);
-  WalkScenario s = walk(backend, 60.0);
+  Scenario s = walk(backend, 60.0);
   s.speed = speed;
-  const ScenarioReport r = run_walk_scenario(s, backends());
+  const ScenarioReport r = run_scenario(s, backends());
   REQUIRE_FALSE(r.fell);
   CHECK(r.mean_speed_along(0.0, 40.0, 60.0) == Approx(speed).epsilon(0.10));
 }
@@ -74,9 +76,9 @@ TEST_CASE("commanded speeds are met within 10 percent", "[scenario]") {
 TEST_CASE("heading changes of +90 and -180 degrees settle within 8 s", "[scenario]") {
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);
-  WalkScenario s = walk(backend, 40.0);
+  Scenario s = walk(backend, 40.0);
   s.headings = {{10.0, M_PI / 2}, {22.0, -M_PI / 2}};
-  const ScenarioReport r = run_walk_scenario(s, backends());
+  const ScenarioReport r = run_scenario(s, backends());
   REQUIRE_FALSE(r.fell);
   const double tol = 10.0 * M_PI / 180.0;
   CHECK(settle_time(r, 10.0, M_PI / 2, tol) <= 8.0);
@@ -88,9 +90,9 @@ TEST_CASE("heading changes of +90 and -180 degrees settle within 8 s", "[scenari
 TEST_CASE("a 180 degree turn while walking runs at 1 rad/s", "[scenario]") {
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);
-  WalkScenario s = walk(backend, 25.0);
+  Scenario s = walk(backend, 25.0);
   s.headings = {{10.0, M_PI}};
-  const ScenarioReport r = run_walk_scenario(s, backends());
+  const ScenarioReport r = run_scenario(s, backends());
   REQUIRE_FALSE(r.fell);
   // π rad within 10° in at most π/1.0 + 0.5 s: an average of at least ~1 rad/s.
   CHECK(settle_time(r, 10.0, M_PI, 10.0 * M_PI / 180.0) <= M_PI / 1.0 + 0.5);
@@ -101,10 +103,10 @@ TEST_CASE("side steps of 0.2 m left and right: sideways at 0.58 m/s with no forw
   const std::string backend = GENERATE(from_range(backend_names()));
   const double lateral = GENERATE(0.58, -0.58);
   INFO("backend " << backend << ", sideways " << lateral);
-  WalkScenario s = walk(backend, 25.0);
+  Scenario s = walk(backend, 25.0);
   s.speed = 0.0;
   s.lateral_speeds = {{8.0, lateral}};
-  const ScenarioReport r = run_walk_scenario(s, backends());
+  const ScenarioReport r = run_scenario(s, backends());
   REQUIRE_FALSE(r.fell);
   CHECK(r.mean_speed_along(M_PI / 2, 15.0, 25.0) == Approx(lateral).epsilon(0.15));
   CHECK(std::abs(r.mean_speed_along(0.0, 15.0, 25.0)) < 0.05);
@@ -117,10 +119,10 @@ TEST_CASE("side steps of 0.2 m left and right: sideways at 0.58 m/s with no forw
 TEST_CASE("requested footsteps of 0.2 to 0.55 m land within a few cm", "[scenario]") {
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);
-  WalkScenario s = walk(backend, 20.0);
+  Scenario s = walk(backend, 20.0);
   // 20 steps, one sine period of length, at the walk's own width.
   for (int k = 0; k < 20; ++k) s.footstep_plan.emplace_back(0.375 + 0.175 * std::sin(2.0 * M_PI * k / 20.0), 0.2);
-  const ScenarioReport r = run_walk_scenario(s, backends());
+  const ScenarioReport r = run_scenario(s, backends());
   REQUIRE_FALSE(r.fell);
   const std::vector<double> e = footstep_errors(r);
   REQUIRE(e.size() == 20);
@@ -132,9 +134,9 @@ TEST_CASE("requested footsteps of 0.2 to 0.55 m land within a few cm", "[scenari
 TEST_CASE("requested footsteps at the walk's own step land within 1.5 cm", "[scenario]") {
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);
-  WalkScenario s = walk(backend, 16.0);
+  Scenario s = walk(backend, 16.0);
   s.footstep_plan.assign(20, Eigen::Vector2d(0.385, 0.2));
-  const ScenarioReport r = run_walk_scenario(s, backends());
+  const ScenarioReport r = run_scenario(s, backends());
   REQUIRE_FALSE(r.fell);
   const std::vector<double> e = footstep_errors(r);
   REQUIRE(e.size() == 20);
@@ -144,10 +146,10 @@ TEST_CASE("requested footsteps at the walk's own step land within 1.5 cm", "[sce
 TEST_CASE("a 180 degree turn on the spot", "[scenario]") {
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);
-  WalkScenario s = walk(backend, 25.0);
+  Scenario s = walk(backend, 25.0);
   s.speed = 0.0;
   s.headings = {{12.0, M_PI}};
-  const ScenarioReport r = run_walk_scenario(s, backends());
+  const ScenarioReport r = run_scenario(s, backends());
   REQUIRE_FALSE(r.fell);
   CHECK(settle_time(r, 12.0, M_PI, 10.0 * M_PI / 180.0) <= 4.0);
   const WalkSample& before = *std::find_if(r.samples.begin(), r.samples.end(),
@@ -158,10 +160,10 @@ TEST_CASE("a 180 degree turn on the spot", "[scenario]") {
 TEST_CASE("the seed's 4-state walk goes 120 s", "[scenario]") {
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);
-  WalkScenario s = walk(backend, 120.0);
+  Scenario s = walk(backend, 120.0);
   s.controller = parse_walk_controller(four_state_walk_controller_json(), "walk4.json", default_character());
   REQUIRE(s.controller->states.size() == 4);
-  const ScenarioReport r = run_walk_scenario(s, backends());
+  const ScenarioReport r = run_scenario(s, backends());
   CHECK_FALSE(r.fell);
   CHECK(r.distance > 80.0);
 }
@@ -173,9 +175,9 @@ TEST_CASE("with the stable PD the seed's uniform 300/30 on every joint walks 120
   def.pd_mode = PdMode::kStable;
   for (JointGainsDef& g : def.joint_gains) g = JointGainsDef{{300.0, 30.0}, Eigen::Vector3d::Ones()};
   // The virtual torso PD is not a joint: it holds the 70 kg trunk and keeps 3000/300.
-  WalkScenario s = walk(backend, 120.0);
+  Scenario s = walk(backend, 120.0);
   s.controller = def;
-  const ScenarioReport r = run_walk_scenario(s, backends());
+  const ScenarioReport r = run_scenario(s, backends());
   CHECK(r.warnings.empty());
   CHECK_FALSE(r.fell);
   CHECK(r.distance > 60.0);
@@ -207,9 +209,9 @@ void check_push_survival(const std::string& backend, double force, double angle)
   for (int k = 0; k < 4; ++k) {
     const double start = 10.0 + k * stride / 4.0;
     INFO("backend " << backend << ", " << force << " N at " << angle * 180.0 / M_PI << " deg, phase " << k << "/4");
-    WalkScenario s = walk(backend, start + 5.0);
+    Scenario s = walk(backend, start + 5.0);
     s.pushes = {{start, 0.2, force * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0)}};
-    const ScenarioReport r = run_walk_scenario(s, backends());
+    const ScenarioReport r = run_scenario(s, backends());
     CHECK_FALSE(r.fell);
   }
 }
@@ -229,10 +231,10 @@ TEST_CASE("pushes of 300 N forward, backward, left and right: no fall within 5 s
 TEST_CASE("a push that blows the engine up is an error naming the body and time, not a fall", "[scenario]") {
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);
-  WalkScenario s = walk(backend, 2.0);
+  Scenario s = walk(backend, 2.0);
   s.pushes = {{1.0, 0.2, Eigen::Vector3d(1e15, 0, 0)}};
   try {
-    run_walk_scenario(s, backends());
+    run_scenario(s, backends());
     FAIL("a 1e15 N push ran to an outcome");
   } catch (const DataError& e) {
     CHECK(e.source() == "simulation");
@@ -241,7 +243,7 @@ TEST_CASE("a push that blows the engine up is an error naming the body and time,
   }
   // Asked not to throw, the run ends at the blow-up and the report says so.
   s.blow_up_is_error = false;
-  const ScenarioReport blown = run_walk_scenario(s, backends());
+  const ScenarioReport blown = run_scenario(s, backends());
   REQUIRE(blown.simulation_error);
   CHECK_THAT(*blown.simulation_error, Catch::Matchers::StartsWith("simulation: t = 1.0"));
   CHECK_FALSE(blown.success);
@@ -254,17 +256,17 @@ TEST_CASE("a push that blows the engine up is an error naming the body and time,
   // A hard but physical push is still a fall.
   s.blow_up_is_error = true;
   s.pushes = {{1.0, 0.2, Eigen::Vector3d(3000, 0, 0)}};
-  const ScenarioReport r = run_walk_scenario(s, backends());
+  const ScenarioReport r = run_scenario(s, backends());
   CHECK(r.fell);
 }
 
 TEST_CASE("a walk run is deterministic", "[scenario]") {
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);
-  WalkScenario s = walk(backend, 6.0);
+  Scenario s = walk(backend, 6.0);
   s.pushes = {{3.0, 0.2, Eigen::Vector3d(100, 80, 0)}};
-  const ScenarioReport a = run_walk_scenario(s, backends());
-  const ScenarioReport b = run_walk_scenario(s, backends());
+  const ScenarioReport a = run_scenario(s, backends());
+  const ScenarioReport b = run_scenario(s, backends());
   REQUIRE(a.samples.size() == b.samples.size());
   for (std::size_t i = 0; i < a.samples.size(); ++i) CHECK(a.samples[i].p_WCom == b.samples[i].p_WCom);
   CHECK(a.footsteps.size() == b.footsteps.size());
@@ -275,16 +277,16 @@ TEST_CASE("FEL with every PD gain halved walks 120 s and tracks within 10 percen
   INFO("backend " << backend);
   // 120 s of learning, then the error over the next 60 s against the
   // full-gain walk without FEL over the same window.
-  WalkScenario full = walk(backend, 180.0);
+  Scenario full = walk(backend, 180.0);
   full.tracking_window_start = 120.0;
-  WalkScenario half = full;
+  Scenario half = full;
   half.gain_scale = 0.5;
   half.fel = true;
-  WalkScenario half_plain = half;
+  Scenario half_plain = half;
   half_plain.fel = false;
-  const ScenarioReport r_full = run_walk_scenario(full, backends());
-  const ScenarioReport r_half = run_walk_scenario(half, backends());
-  const ScenarioReport r_plain = run_walk_scenario(half_plain, backends());
+  const ScenarioReport r_full = run_scenario(full, backends());
+  const ScenarioReport r_half = run_scenario(half, backends());
+  const ScenarioReport r_plain = run_scenario(half_plain, backends());
   INFO("RMS full " << r_full.tracking_error_rms << ", half+FEL " << r_half.tracking_error_rms << ", half "
                    << r_plain.tracking_error_rms);
   REQUIRE_FALSE(r_full.fell);
@@ -324,7 +326,7 @@ TEST_CASE("FEL learns nothing while the walk turns", "[scenario]") {
   // Updates 5–6 s (straight) and 7–8.5 s (turning to a heading π away at
   // 1 rad/s: the error stays above 0.2 rad until about 9 s).
   auto updates = [&](double max_heading_error) {
-    WalkScenario s = walk(backend, 9.0);
+    Scenario s = walk(backend, 9.0);
     WalkControllerDef def = default_walk_controller(default_character());
     def.fel.enabled = true;
     def.fel.max_heading_error = max_heading_error;

@@ -46,9 +46,9 @@ TEST_CASE("world config validation names the field") {
 
 TEST_CASE("a scenario's commands are checked before any engine is asked for a world") {
   BackendRegistry none;  // validation must fail first, naming the field
-  WalkScenario s;
+  Scenario s;
   s.backend = "ode";
-  const auto error_of = [&](const WalkScenario& bad) {
+  const auto error_of = [&](const Scenario& bad) {
     try {
       ScenarioRun run(bad, none);
     } catch (const DataError& e) {
@@ -57,29 +57,29 @@ TEST_CASE("a scenario's commands are checked before any engine is asked for a wo
     return std::string("no error");
   };
   CHECK_THAT(error_of(s), Catch::Matchers::StartsWith("backend: ode: unknown backend"));  // valid: reaches the registry
-  WalkScenario late = s;
+  Scenario late = s;
   late.speeds = {{4.0, 1.0}, {-1.0, 1.0}};
   CHECK_THAT(error_of(late), Equals("scenario: speeds/1: time must be >= 0, got -1"));
-  WalkScenario fast = s;
+  Scenario fast = s;
   fast.speeds = {{4.0, 3.5}};
   CHECK_THAT(error_of(fast), Equals("scenario: speeds/0: must be in [0, 3] m/s, got 3.5"));
-  WalkScenario sideways = s;
+  Scenario sideways = s;
   sideways.lateral_speeds = {{2.0, -1.5}};
   CHECK_THAT(error_of(sideways), Equals("scenario: lateral_speeds/0: must be in [-1, 1] m/s, got -1.5"));
-  WalkScenario turn = s;
+  Scenario turn = s;
   turn.headings = {{2.0, std::nan("")}};
   CHECK_THAT(error_of(turn), Equals("scenario: headings/0: heading must be within ±12.57 rad (radians, not degrees), got nan"));
   turn.headings = {{2.0, 90.0}};  // degrees by mistake
   CHECK_THAT(error_of(turn), Equals("scenario: headings/0: heading must be within ±12.57 rad (radians, not degrees), got 90"));
   turn.headings = {{2.0, -12.5}};  // two turns less a bit: still a heading
   CHECK_THAT(error_of(turn), Catch::Matchers::StartsWith("backend: ode: unknown backend"));
-  WalkScenario facing = s;
+  Scenario facing = s;
   facing.command.heading = 1e300;
   CHECK_THAT(error_of(facing), Equals("scenario: heading: must be within ±12.57 rad (radians, not degrees), got 1e+300"));
-  WalkScenario stiff = s;
+  Scenario stiff = s;
   stiff.gain_scale = 1e9;
   CHECK_THAT(error_of(stiff), Equals("scenario: gain_scale: must be in (0, 100], got 1000000000"));
-  WalkScenario far = s;
+  Scenario far = s;
   far.skill = ScenarioSkill::kDribble;
   far.ball = BallRelease{};
   far.ball->p_W = Eigen::Vector2d(2000.0, 0.0);

@@ -45,7 +45,7 @@ TEST_CASE("the run plot of a soccer run has the ball path, the kick and the goal
   r.ball->first_touch_time = 2.0;
   r.ball->touches = 1;
   r.kick.emplace();
-  r.kick->time = 2.0;
+  r.kick->contact_time = 2.0;
   r.kick->ball_speed = 8.0;
   GoalDef g;
   g.center_W = Eigen::Vector2d(14.0, 0.0);

@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
     check(colours.size() > 200, "not blank: " + std::to_string(colours.size()) + " distinct colours");
 
     // The same run, to the same instant, as `soccerbiped-view --scenario walk`.
-    WalkScenario scenario;
+    Scenario scenario;
     examples::apply_common_options(examples::CommonOptions{}, &scenario);
     ScenarioRun run(scenario, builtin_backends());
     advance_run_to(run, time);

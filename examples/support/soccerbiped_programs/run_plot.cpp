@@ -82,10 +82,10 @@ std::string run_plot_svg(const ScenarioReport& r) {
                          "stroke-width=\"2\"><title>first touch at {:.2f} s ({} touches)</title></circle>\n",
                          px(p->x()), py(p->y()), *r.ball->first_touch_time, r.ball->touches);
   if (r.kick)
-    if (const auto p = ball_at(r.kick->time))
+    if (const auto p = ball_at(r.kick->contact_time.value_or(0.0)))
       out += fmt::format("<path id=\"kick\" d=\"M {0:.1f} {1:.1f} L {2:.1f} {3:.1f} M {0:.1f} {3:.1f} L {2:.1f} {1:.1f}\" "
                          "stroke=\"#c00000\" stroke-width=\"3\"><title>kick at {4:.2f} s, {5:.1f} m/s</title></path>\n",
-                         px(p->x()) - 7, py(p->y()) - 7, px(p->x()) + 7, py(p->y()) + 7, r.kick->time, r.kick->ball_speed);
+                         px(p->x()) - 7, py(p->y()) - 7, px(p->x()) + 7, py(p->y()) + 7, r.kick->contact_time.value_or(0.0), r.kick->ball_speed);
   if (posts)
     out += fmt::format("<g id=\"goal\"><line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#0f4d1f\" "
                        "stroke-width=\"6\"/><title>goal{}</title></g>\n",

@@ -6,7 +6,8 @@
 
 #include <string>
 
-#include "soccerbiped/sim/walk_scenario.hpp"
+#include "soccerbiped/sim/scenario.hpp"
+#include "soccerbiped/sim/report.hpp"
 
 namespace soccerbiped {
 

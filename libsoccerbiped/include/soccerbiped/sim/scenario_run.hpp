@@ -1,20 +1,31 @@
 #pragma once
 /// @file
-/// One scenario in progress, stepped a tick at a time: the world, the biped,
-/// its walk controller and (for soccer) the ball, the goal and the task state
-/// machine. run_walk_scenario() steps it to the end; a viewer steps it frame
-/// by frame and may push the biped or release a ball on the way.
+/// One scenario in progress, stepped a tick at a time. The loop is
+///   read → command (skill or schedule) → compute → apply (+ pushes) → step,
+/// then the recorders (walk, ball, goal, kicks, trace) and the termination
+/// policy. run_scenario() steps it to the end; a viewer steps it frame by
+/// frame and may push the biped or release a ball on the way.
 
 #include <chrono>
-#include <fstream>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
+#include "soccerbiped/control/gait_status.hpp"
+#include "soccerbiped/control/walk_controller.hpp"
+#include "soccerbiped/control/walk_memory.hpp"
+#include "soccerbiped/sim/ball_recorder.hpp"
+#include "soccerbiped/sim/command_schedule.hpp"
+#include "soccerbiped/sim/kick_recorder.hpp"
+#include "soccerbiped/sim/report.hpp"
+#include "soccerbiped/sim/scenario.hpp"
+#include "soccerbiped/sim/termination.hpp"
+#include "soccerbiped/sim/trace_writer.hpp"
+#include "soccerbiped/sim/walk_recorder.hpp"
 #include "soccerbiped/soccer/goal.hpp"
 #include "soccerbiped/soccer/soccer_task.hpp"
-#include "soccerbiped/control/walk_controller.hpp"
-#include "soccerbiped/sim/walk_scenario.hpp"
+#include "soccerbiped/world/backend_registry.hpp"
 #include "soccerbiped/world/world.hpp"
 
 namespace soccerbiped {
@@ -22,18 +33,21 @@ namespace soccerbiped {
 class ScenarioRun {
  public:
   /// Validates the scenario and builds its world. Throws DataError for bad input.
-  ScenarioRun(const WalkScenario& scenario, const BackendRegistry& backends);
+  ScenarioRun(const Scenario& scenario, const BackendRegistry& backends);
   ~ScenarioRun();
   ScenarioRun(const ScenarioRun&) = delete;
   ScenarioRun& operator=(const ScenarioRun&) = delete;
 
   /// Advances one physics tick (no-op once finished()).
   void step();
-  /// True once the duration is over, the biped fell (with stop_on_fall) or the
-  /// soccer outcome is decided and its linger time has passed.
+  /// True once the duration is over, the biped fell (with stop_on_fall), the
+  /// physics blew up (blow_up_is_error off), or the soccer outcome is decided
+  /// and its linger time has passed.
   bool finished() const { return finished_; }
-  /// The report so far (complete once finished()).
-  ScenarioReport report();
+  /// The report so far (complete once finished()). No side effects.
+  ScenarioReport report() const;
+  /// Writes the learned FEL tables (JSON); throws DataError ("--fel-save") if it cannot.
+  void save_fel(const std::string& path) const;
 
   // Live access, e.g. for a viewer.
   double time() const;
@@ -45,10 +59,11 @@ class ScenarioRun {
   /// The walk's memory (gait, learned tables, this tick's targets).
   const WalkMemory& walk_memory() const { return walk_; }
   WalkMemory& walk_memory() { return walk_; }
+  GaitStatus gait() const { return controller_->status(walk_); }
   const SoccerTask* task() const { return task_ ? &*task_ : nullptr; }
   std::optional<BallId> ball() const { return ball_; }
   const Goal* goal() const { return goal_ ? &*goal_ : nullptr; }
-  const WalkScenario& scenario() const { return sc_; }
+  const Scenario& scenario() const { return sc_; }
 
   /// Interactive events: a push on the torso from now, and a ball released
   /// (or moved) to `release`.
@@ -56,42 +71,56 @@ class ScenarioRun {
   void release_ball(const BallRelease& release);
 
  private:
-  void finish_report();
+  void build_walker(const BackendRegistry& backends);
+  void place_goal();
+  void add_ball();
+  void start_task();
+  WalkCommand next_command(double t, const BallState& ball);
+  void apply_pushes(double t);
+  void record(double t, double now, const BallState* ball);
+  void check_end(double now, const BallState* ball);
+  std::optional<SoccerOutcome> soccer_outcome() const;
+  void fill_ball_report(const WalkSample* last_sane, double sim_time, ScenarioReport* r) const;
+  bool task_succeeded(const ScenarioReport& r) const;
 
-  WalkScenario sc_;
+  Scenario sc_;
   CharacterModel model_;
   std::unique_ptr<World> world_;
   CharacterId character_;
   std::unique_ptr<WalkController> controller_;
   WalkMemory walk_;
+  std::optional<CommandSchedule> schedule_;
+  ScheduleState schedule_state_;
   std::optional<SoccerTask> task_;
   std::optional<BallId> ball_;
   std::optional<Goal> goal_;
-  std::optional<GoalJudge> judge_;
   CharacterState state_;
   std::vector<Eigen::Vector3d> tau_;
-  WalkCommand command_;
-  ScenarioReport r_;
-  std::ofstream trace_;
-  int torso_ = 0;
-  std::int64_t i_ = 0, n_steps_ = 0, sample_every_ = 1, trace_every_ = 1;
-  int last_steps_taken_ = 0;
-  double tracking_sum_ = 0.0;
-  std::int64_t tracking_n_ = 0;
-  std::size_t next_heading_ = 0, next_speed_ = 0, next_footstep_ = 0, next_lateral_ = 0;
-  bool plan_started_ = false;
-  bool finished_ = false;
-  bool report_done_ = false;
-  std::optional<double> end_time_;     // soccer: stop at this time
-  double last_touch_time_ = -1.0;
-  bool ball_touching_ = false;
-  std::optional<double> kick_contact_time_;
-  std::size_t kicks_recorded_ = 0;
-  std::size_t taps_recorded_ = 0;
-  std::optional<double> ball_rest_time_;
   std::vector<Push> live_pushes_;
+  int torso_ = 0;
+  Eigen::Vector3d p_WComStart_ = Eigen::Vector3d::Zero();
+  std::vector<std::string> warnings_;
+
+  // Recorders and the termination policy.
+  WalkRecorder walk_recorder_{1, 0.0};
+  std::optional<BallRecorder> ball_recorder_;
+  std::optional<GoalRecorder> goal_recorder_;
+  std::optional<KickRecorder> kick_recorder_;
+  std::optional<TraceWriter> trace_;
+  std::optional<Termination> termination_;
+  std::int64_t tick_ = 0, trace_every_ = 1;
+  bool finished_ = false;
+  bool fell_ = false;
+  std::optional<double> fall_time_;
+  std::string fall_reason_;
+  std::optional<std::string> simulation_error_;
   std::chrono::steady_clock::time_point wall_start_;
-  double wall_ = 0.0;
+  std::optional<double> wall_at_finish_;  // [s]
 };
+
+/// Runs the scenario to the end (and saves the FEL tables if it asks to).
+/// Throws DataError for bad input (unknown backend, a controller that does
+/// not fit the character, dt ≤ 0, ...).
+ScenarioReport run_scenario(const Scenario& scenario, const BackendRegistry& backends);
 
 }  // namespace soccerbiped

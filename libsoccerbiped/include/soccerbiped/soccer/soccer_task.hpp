@@ -15,6 +15,7 @@
 #include "soccerbiped/soccer/ball_approach.hpp"
 #include "soccerbiped/model/character_model.hpp"
 #include "soccerbiped/model/character_state.hpp"
+#include "soccerbiped/soccer/kick_record.hpp"
 #include "soccerbiped/soccer/kick_step.hpp"
 #include "soccerbiped/soccer/soccer_controller_def.hpp"
 #include "soccerbiped/soccer/strike_aim.hpp"
@@ -27,21 +28,6 @@ namespace soccerbiped {
 enum class SoccerSkill { kDribble, kKick };
 enum class TaskPhase { kApproach, kDribble, kKick, kRecover, kDone };
 const char* to_string(TaskPhase phase);
-
-/// What the kick did (filled as it happens).
-struct KickRecord {
-  double start_time = 0.0;           ///< the kick step began [s]
-  double strength = 0.0;             ///< the swing's strength, in [0, 1.5]
-  double com_speed = 0.0;            ///< COM speed along the strike line as the step began [m/s]
-  std::optional<double> contact_time;  ///< first foot–ball contact [s]
-  double foot_speed = 0.0;           ///< kicking toe speed at contact [m/s]
-  StrikePoint strike;                ///< the planned strike point
-  std::optional<Eigen::Vector3d> contact_p_W;  ///< where the foot met the ball: the ball centre then [m]
-  double contact_offset = 0.0;       ///< measured: toe centre's lateral offset from the ball centre, + left [m]
-  double toe_yaw = 0.0;              ///< the toe's heading at contact [rad], W
-  double toe_motion_direction = 0.0; ///< heading of the toe's horizontal velocity at contact [rad], W
-  Side leg = Side::kRight;
-};
 
 class SoccerTask {
  public:

@@ -1,0 +1,37 @@
+#pragma once
+/// @file
+/// The walk command a scenario gives at time t: its initial command, the
+/// heading, speed and sideways events up to t (taken in list order), and its
+/// footstep plan, which begins at the first step that starts after
+/// footstep_plan_start and hands one request to each step.
+
+#include <optional>
+
+#include "soccerbiped/control/gait_status.hpp"
+#include "soccerbiped/control/walk_command.hpp"
+#include "soccerbiped/sim/scenario.hpp"
+
+namespace soccerbiped {
+
+/// Where the schedule is: the step count at which the footstep plan began.
+struct ScheduleState {
+  std::optional<int> plan_start_steps;
+};
+
+class CommandSchedule {
+ public:
+  /// `default_speed` [m/s] applies unless the scenario sets one.
+  CommandSchedule(const Scenario& scenario, double default_speed);
+
+  /// The command for time t [s] and the walk's status. `state` records when
+  /// the plan began (the only thing that depends on the past).
+  WalkCommand command(double t, const GaitStatus& gait, ScheduleState& state) const;
+  /// The plan entry the step under way asks for, if any.
+  std::optional<int> plan_index(const GaitStatus& gait, const ScheduleState& state) const;
+
+ private:
+  const Scenario* scenario_;
+  WalkCommand initial_;
+};
+
+}  // namespace soccerbiped

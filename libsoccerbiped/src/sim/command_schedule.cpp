@@ -1,0 +1,54 @@
+#include "soccerbiped/sim/command_schedule.hpp"
+
+namespace soccerbiped {
+namespace {
+
+// The value of the last event at or before t, taking events in list order
+// (an event waits for every earlier one).
+template <typename Event, typename Value>
+double latest(const std::vector<Event>& events, double t, double initial, Value value) {
+  double v = initial;
+  for (const Event& e : events) {
+    if (e.time > t) break;
+    v = value(e);
+  }
+  return v;
+}
+
+}  // namespace
+
+CommandSchedule::CommandSchedule(const Scenario& scenario, double default_speed)
+    : scenario_(&scenario), initial_(scenario.command) {
+  initial_.speed = scenario.speed ? *scenario.speed : default_speed;
+}
+
+std::optional<int> CommandSchedule::plan_index(const GaitStatus& gait, const ScheduleState& state) const {
+  if (!state.plan_start_steps) return std::nullopt;
+  const int i = gait.steps_taken - *state.plan_start_steps;
+  if (i >= static_cast<int>(scenario_->footstep_plan.size())) return std::nullopt;
+  return i;
+}
+
+WalkCommand CommandSchedule::command(double t, const GaitStatus& gait, ScheduleState& state) const {
+  const Scenario& s = *scenario_;
+  WalkCommand c = initial_;
+  c.heading = latest(s.headings, t, c.heading, [](const HeadingEvent& e) { return e.heading; });
+  c.speed = latest(s.speeds, t, c.speed, [](const SpeedEvent& e) { return e.speed; });
+  c.lateral_speed = latest(s.lateral_speeds, t, c.lateral_speed, [](const LateralEvent& e) { return e.lateral_speed; });
+  // The plan begins at the start of a step (not the first).
+  if (!state.plan_start_steps && !s.footstep_plan.empty() && t >= s.footstep_plan_start && gait.phase < 0.05 &&
+      gait.steps_taken > 0)
+    state.plan_start_steps = gait.steps_taken;
+  if (state.plan_start_steps) {
+    c.footstep_C.reset();
+    if (const std::optional<int> i = plan_index(gait, state)) {
+      // Plans give the width toward the swing side; the command is in the heading frame.
+      const Eigen::Vector2d& f = s.footstep_plan[*i];
+      const double outward = gait.stance == Side::kLeft ? -1.0 : 1.0;
+      c.footstep_C = Eigen::Vector2d(f.x(), outward * f.y());
+    }
+  }
+  return c;
+}
+
+}  // namespace soccerbiped
