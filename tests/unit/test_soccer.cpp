@@ -2,7 +2,10 @@
 // rolling-ball prediction, the strike point, the kick step's shaping, the
 // approach law and the skill files' validation.
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -170,6 +173,8 @@ TEST_CASE("a walker coming in faster kicks with less strength for the same dista
 
 TEST_CASE("the kick step flexes hip and knee, snaps the knee, aims, then holds the follow-through") {
   KickDef def;
+  def.aim_gain = 4.0;
+  def.aim_lead = 0.0;
   KickStep kick(def);
   kick.begin(1.0);
   const SwingAdjust at_hip_peak = kick.adjust(def.hip_bump_phase, 0.0);
@@ -188,7 +193,7 @@ TEST_CASE("the kick step flexes hip and knee, snaps the knee, aims, then holds t
   // With a look-ahead the aim acts on where the error is going: closing at
   // 0.5 m/s with 0.035 s lead, 2 cm of error is aimed as 2.25 cm, and a toe
   // sweeping across the ball is braked before it gets there.
-  KickDef lead_def;
+  KickDef lead_def = def;
   lead_def.aim_lead = 0.035;
   KickStep lead(lead_def);
   lead.begin(1.0);
@@ -332,4 +337,37 @@ TEST_CASE("aim in the mouth: along the walker's line through the ball, clear of 
   CHECK(aim_point(mouth, Eigen::Vector2d(10, -1), Eigen::Vector2d(10, 0.2)).y() == Approx(0.2));
   // So far out that the margins close the mouth: its centre.
   CHECK(aim_point(mouth, Eigen::Vector2d(-40, 1), Eigen::Vector2d(-30, 1)).y() == Approx(0.0));
+}
+
+TEST_CASE("one source of defaults: the shipped skill files name every field, and the defaults are theirs") {
+  std::vector<std::string> missing;
+  const SoccerControllerDef kick = parse_soccer_controller(default_kick_controller_json(), "kick.json", &missing);
+  CHECK(missing.empty());
+  const SoccerControllerDef dribble = parse_soccer_controller(default_dribble_controller_json(), "dribble.json", &missing);
+  CHECK(missing.empty());
+  // A field left out of a file of one's own is the shipped one's: approach
+  // and kick as in kick.json, dribble as in dribble.json.
+  SoccerControllerDef defaults;
+  defaults.name = "kick";
+  SoccerControllerDef expected = kick;
+  expected.dribble = dribble.dribble;
+  CHECK(soccer_controller_to_json(defaults) == soccer_controller_to_json(expected));
+  // The check can fail: one changed default shows.
+  defaults.kick.aim_gain = 4.0;
+  CHECK(soccer_controller_to_json(defaults) != soccer_controller_to_json(expected));
+  // And a file that leaves a field out is told which.
+  parse_soccer_controller(R"({"schema": "soccerbiped.soccer/1", "kick": {"aim_gain": 6}})", "mine.json", &missing);
+  CHECK(std::find(missing.begin(), missing.end(), "/kick/aim_lead") != missing.end());
+  CHECK(std::find(missing.begin(), missing.end(), "/kick/aim_gain") == missing.end());
+}
+
+TEST_CASE("a skill written out and read back is the same skill") {
+  const SoccerControllerDef dribble = default_dribble_controller();
+  const std::string text = soccer_controller_to_json(dribble);
+  std::vector<std::string> missing;
+  const SoccerControllerDef again = parse_soccer_controller(text, "again.json", &missing);
+  CHECK(missing.empty());
+  CHECK(soccer_controller_to_json(again) == text);
+  CHECK(again.kick.leg == KickLeg::kAuto);
+  CHECK(again.kick.strength_by_distance.size() == dribble.kick.strength_by_distance.size());
 }

@@ -40,26 +40,9 @@ ApproachOutput BallApproach::update(const Eigen::Vector2d& p_WCom, const Eigen::
   out.distance = (p_WCom - p_WBall).norm();
   const double line_heading = std::atan2(g.y(), g.x());
 
-  if (def_.mode == "pursuit") {
-    // Angle between "walker → ball" and the line: 0 when the walker is right behind.
-    const Eigen::Vector2d to_ball = out.aim_ball_W - p_WCom;
-    const double alpha = wrap_angle(std::atan2(to_ball.y(), to_ball.x()) - line_heading);
-    const double side = rel.dot(n) >= 0.0 ? 1.0 : -1.0;
-    const double back = std::min(0.25 + 0.6 * std::abs(alpha), 1.2);
-    const double out_side = def_.side_clearance * std::clamp(std::abs(alpha) - 0.6, 0.0, 1.0);
-    const Eigen::Vector2d p = out.aim_ball_W - back * g + (side * out_side + lane_offset) * n;
-    const Eigen::Vector2d to = p - p_WCom;
-    out.heading = to.norm() > 0.25 ? std::atan2(to.y(), to.x()) : line_heading;
-    out.heading_error = wrap_angle(heading - line_heading);
-    out.aligned = std::abs(alpha) < 0.35 && std::abs(out.heading_error) < 0.6;
-    out.on_line = out.aligned;
-    const double turn = std::abs(wrap_angle(out.heading - heading));
-    out.speed = turn > 1.2 ? 0.3 : out.distance < def_.near_distance ? def_.near_speed : def_.speed;
-    return out;
-  }
   // Close to the ball, behind it and off the lane: stop and side-step square to the line.
-  if (out.distance < def_.stop_distance && out.along < -0.15 && std::abs(out.cross) > def_.stop_cross_error &&
-      std::abs(out.cross) < 1.2) {
+  if (out.distance < def_.stop_distance && out.along < -def_.stop_behind && std::abs(out.cross) > def_.stop_cross_error &&
+      std::abs(out.cross) < def_.stop_max_cross) {
     out.heading = line_heading;
     out.heading_error = wrap_angle(heading - line_heading);
     out.speed = 0.0;
@@ -67,15 +50,16 @@ ApproachOutput BallApproach::update(const Eigen::Vector2d& p_WCom, const Eigen::
                                    -def_.stop_lateral_speed, def_.stop_lateral_speed);
     return out;
   }
-  const double tolerance = def_.on_line_tolerance + 0.3 * std::max(0.0, -out.along);
+  const double tolerance = def_.on_line_tolerance + def_.tolerance_growth * std::max(0.0, -out.along);
   // Behind the ball far enough for the cross-track error left to be closed
   // before reaching it: then steer onto the line (a vector field).
-  const bool behind = out.along < -0.3 - 1.2 * std::max(0.0, std::abs(out.cross) - 0.15);
-  const bool facing = std::abs(wrap_angle(heading - line_heading)) < 0.7;
+  const bool behind =
+      out.along < -def_.behind_margin - def_.behind_slope * std::max(0.0, std::abs(out.cross) - def_.behind_deadband);
+  const bool facing = std::abs(wrap_angle(heading - line_heading)) < def_.facing_tolerance;
   out.heading_error = wrap_angle(heading - line_heading);
-  out.aligned = out.along < -0.05 && std::abs(out.cross) < tolerance && facing;
+  out.aligned = out.along < -def_.aligned_behind && std::abs(out.cross) < tolerance && facing;
   if (behind) {
-    out.on_line = std::abs(out.cross) < tolerance && facing && std::abs(v_WCom.dot(n)) < 0.4;
+    out.on_line = std::abs(out.cross) < tolerance && facing && std::abs(v_WCom.dot(n)) < def_.max_cross_speed;
     if (out.on_line) {
       // Near the line: stay square to it and side-step, damped by the
       // cross-track velocity (the walk answers a sideways command ~1 s late).
@@ -87,8 +71,8 @@ ApproachOutput BallApproach::update(const Eigen::Vector2d& p_WCom, const Eigen::
     } else {
       // Aim by where the cross-track error is heading (the walk turns at a
       // bounded rate: without the look-ahead it overshoots the line).
-      const double predicted = out.cross + 1.2 * v_WCom.dot(n);
-      out.heading = line_heading - std::clamp(0.7 * predicted, -0.8, 0.8);
+      const double predicted = out.cross + def_.steer_lookahead * v_WCom.dot(n);
+      out.heading = line_heading - std::clamp(def_.steer_gain * predicted, -def_.max_steer_offset, def_.max_steer_offset);
     }
     const double turn = std::abs(wrap_angle(out.heading - heading));
     out.speed = speed_for_turn(def_, turn, out.distance < def_.near_distance ? def_.near_speed : def_.speed);
@@ -98,8 +82,8 @@ ApproachOutput BallApproach::update(const Eigen::Vector2d& p_WCom, const Eigen::
   // for a point on the line behind it, the farther back the farther off we are.
   const double side = rel.dot(n) >= 0.0 ? 1.0 : -1.0;
   Eigen::Vector2d waypoint;
-  if (std::abs(rel.dot(n)) < def_.side_clearance && out.along > -0.3)
-    waypoint = out.aim_ball_W + side * def_.side_clearance * n - 0.3 * g;
+  if (std::abs(rel.dot(n)) < def_.side_clearance && out.along > -def_.pass_behind)
+    waypoint = out.aim_ball_W + side * def_.side_clearance * n - def_.pass_behind * g;
   else
     waypoint = out.aim_ball_W - (def_.behind_distance + std::abs(out.cross)) * g + lane_offset * n;
   const Eigen::Vector2d to = waypoint - p_WCom;
@@ -110,8 +94,8 @@ ApproachOutput BallApproach::update(const Eigen::Vector2d& p_WCom, const Eigen::
   const Eigen::Vector2d to_ball_now = p_WBall - p_WCom;
   const double ball_ahead = to_ball_now.dot(fwd);
   const double ball_left = to_ball_now.dot(Eigen::Vector2d(-fwd.y(), fwd.x()));
-  if (ball_ahead > 0.0 && ball_ahead < 1.2 && std::abs(ball_left) < 0.5)
-    out.heading = heading + (ball_left >= 0.0 ? -0.8 : 0.8);
+  if (ball_ahead > 0.0 && ball_ahead < def_.avoid_ahead && std::abs(ball_left) < def_.avoid_width)
+    out.heading = heading + (ball_left >= 0.0 ? -def_.avoid_turn : def_.avoid_turn);
   // Slow down while facing far from where we go, so the turn happens on the spot.
   const double turn = std::abs(wrap_angle(out.heading - heading));
   out.speed = speed_for_turn(def_, turn, def_.speed);

@@ -1,6 +1,9 @@
 #include "soccerbiped/soccer/soccer_controller_loader.hpp"
 
+#include <variant>
+
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "model/json_reader.hpp"
 #include "soccerbiped/model/data_error.hpp"
@@ -13,156 +16,210 @@ extern const char* const kKickJson;
 namespace {
 
 using detail::JsonNode;
+using nlohmann::json;
 
-// Optional members: absent keeps the default; present must be valid.
-void positive(const JsonNode& n, const char* key, double* out) {
-  if (n.has(key)) *out = n.at(key).positive();
-}
-void non_negative(const JsonNode& n, const char* key, double* out) {
-  if (n.has(key)) *out = n.at(key).non_negative();
-}
-void number(const JsonNode& n, const char* key, double* out) {
-  if (n.has(key)) *out = n.at(key).number();
-}
-void unit_interval(const JsonNode& n, const char* key, double* out) {
-  if (!n.has(key)) return;
-  const JsonNode v = n.at(key);
-  *out = v.number();
-  if (*out < 0.0 || *out > 1.0) v.fail(fmt::format("must be in [0, 1], got {}", *out));
-}
-void range(const JsonNode& n, const char* key, Eigen::Vector2d* out) {
-  if (!n.has(key)) return;
-  const JsonNode v = n.at(key);
-  v.array_size(2);
-  const double a = v.at(std::size_t{0}).non_negative(), b = v.at(std::size_t{1}).non_negative();
-  if (a >= b) v.fail(fmt::format("lower {} >= upper {}", a, b));
-  *out = {a, b};
-}
-// [kp scale, kd scale], each >= 0.
-void gain_scale(const JsonNode& n, const char* key, GainScale* out) {
-  if (!n.has(key)) return;
-  const JsonNode v = n.at(key);
-  v.array_size(2);
-  out->kp = v.at(std::size_t{0}).non_negative();
-  out->kd = v.at(std::size_t{1}).non_negative();
-}
+// What a number must be.
+enum class Check { kAny, kPositive, kNonNegative, kUnit };
 
-void read_approach(const JsonNode& n, ApproachDef* a) {
-  n.require_object();
-  if (n.has("mode")) {
-    const JsonNode v = n.at("mode");
-    a->mode = v.string();
-    if (a->mode != "line" && a->mode != "pursuit")
-      v.fail(fmt::format("expected \"line\" or \"pursuit\", got \"{}\"", a->mode));
-  }
-  positive(n, "speed", &a->speed);
-  positive(n, "near_speed", &a->near_speed);
-  non_negative(n, "near_distance", &a->near_distance);
-  number(n, "lane_offset", &a->lane_offset);
-  positive(n, "behind_distance", &a->behind_distance);
-  positive(n, "side_clearance", &a->side_clearance);
-  positive(n, "on_line_tolerance", &a->on_line_tolerance);
-  non_negative(n, "lateral_gain", &a->lateral_gain);
-  non_negative(n, "max_lateral_speed", &a->max_lateral_speed);
-  non_negative(n, "lateral_damping", &a->lateral_damping);
-  non_negative(n, "heading_gain", &a->heading_gain);
-  non_negative(n, "max_heading_offset", &a->max_heading_offset);
-  positive(n, "intercept_speed", &a->intercept_speed);
-  range(n, "turn_slow", &a->turn_slow);
-  non_negative(n, "turn_speed", &a->turn_speed);
-  non_negative(n, "stop_distance", &a->stop_distance);
-  positive(n, "stop_cross_error", &a->stop_cross_error);
-  non_negative(n, "stop_lateral_speed", &a->stop_lateral_speed);
-  if (a->speed > 3.0) n.at("speed").fail(fmt::format("must be <= 3 m/s, got {}", a->speed));
+// One field of a section: its key, where it goes, and what it must be. The
+// tables below are the schema: reading, writing and completeness use them.
+template <typename Def>
+struct Field {
+  const char* key;
+  std::variant<double Def::*, bool Def::*, int Def::*, Eigen::Vector2d Def::*, GainScale Def::*> member;
+  Check check = Check::kAny;
+  int min_int = 0;  // for integers
+};
+
+template <typename Def>
+using Fields = std::vector<Field<Def>>;
+
+const Fields<ApproachDef>& approach_fields() {
+  using A = ApproachDef;
+  using C = Check;
+  static const Fields<A> f{
+      {"speed", &A::speed, C::kPositive}, {"near_speed", &A::near_speed, C::kPositive},
+      {"near_distance", &A::near_distance, C::kNonNegative}, {"lane_offset", &A::lane_offset},
+      {"behind_distance", &A::behind_distance, C::kPositive}, {"side_clearance", &A::side_clearance, C::kPositive},
+      {"on_line_tolerance", &A::on_line_tolerance, C::kPositive},
+      {"tolerance_growth", &A::tolerance_growth, C::kNonNegative},
+      {"behind_margin", &A::behind_margin, C::kNonNegative}, {"behind_slope", &A::behind_slope, C::kNonNegative},
+      {"behind_deadband", &A::behind_deadband, C::kNonNegative},
+      {"facing_tolerance", &A::facing_tolerance, C::kPositive},
+      {"aligned_behind", &A::aligned_behind, C::kNonNegative},
+      {"max_cross_speed", &A::max_cross_speed, C::kPositive},
+      {"lateral_gain", &A::lateral_gain, C::kNonNegative},
+      {"max_lateral_speed", &A::max_lateral_speed, C::kNonNegative},
+      {"lateral_damping", &A::lateral_damping, C::kNonNegative}, {"heading_gain", &A::heading_gain, C::kNonNegative},
+      {"max_heading_offset", &A::max_heading_offset, C::kNonNegative},
+      {"steer_lookahead", &A::steer_lookahead, C::kNonNegative}, {"steer_gain", &A::steer_gain, C::kNonNegative},
+      {"max_steer_offset", &A::max_steer_offset, C::kNonNegative},
+      {"pass_behind", &A::pass_behind, C::kNonNegative}, {"avoid_ahead", &A::avoid_ahead, C::kNonNegative},
+      {"avoid_width", &A::avoid_width, C::kNonNegative}, {"avoid_turn", &A::avoid_turn, C::kNonNegative},
+      {"intercept_speed", &A::intercept_speed, C::kPositive}, {"turn_slow", &A::turn_slow},
+      {"turn_speed", &A::turn_speed, C::kNonNegative}, {"stop_distance", &A::stop_distance, C::kNonNegative},
+      {"stop_cross_error", &A::stop_cross_error, C::kPositive},
+      {"stop_lateral_speed", &A::stop_lateral_speed, C::kNonNegative},
+      {"stop_behind", &A::stop_behind, C::kNonNegative}, {"stop_max_cross", &A::stop_max_cross, C::kPositive}};
+  return f;
 }
 
-void read_dribble(const JsonNode& n, DribbleDef* d) {
-  n.require_object();
-  positive(n, "speed", &d->speed);
-  if (n.has("tap")) d->tap = n.at("tap").boolean();
-  if (n.has("kick_taps")) d->kick_taps = n.at("kick_taps").boolean();
-  non_negative(n, "tap_strength", &d->tap_strength);
-  range(n, "tap_window", &d->tap_window);
-  positive(n, "tap_lateral_window", &d->tap_lateral_window);
-  positive(n, "tap_duration_scale", &d->tap_duration_scale);
-  non_negative(n, "tap_aim_gain", &d->tap_aim_gain);
-  non_negative(n, "tap_aim_limit", &d->tap_aim_limit);
-  positive(n, "boost_scale", &d->boost_scale);
-  non_negative(n, "boost_time", &d->boost_time);
-  positive(n, "lost_distance", &d->lost_distance);
-  if (n.has("aim_in_mouth")) d->aim_in_mouth = n.at("aim_in_mouth").boolean();
-  non_negative(n, "aim_margin", &d->aim_margin);
-  non_negative(n, "aim_angle_margin", &d->aim_angle_margin);
-  non_negative(n, "finish_distance", &d->finish_distance);
+const Fields<DribbleDef>& dribble_fields() {
+  using D = DribbleDef;
+  using C = Check;
+  static const Fields<D> f{
+      {"speed", &D::speed, C::kPositive}, {"tap", &D::tap}, {"kick_taps", &D::kick_taps},
+      {"tap_strength", &D::tap_strength, C::kNonNegative}, {"tap_window", &D::tap_window},
+      {"tap_lateral_window", &D::tap_lateral_window, C::kPositive},
+      {"tap_duration_scale", &D::tap_duration_scale, C::kPositive},
+      {"tap_aim_gain", &D::tap_aim_gain, C::kNonNegative}, {"tap_aim_limit", &D::tap_aim_limit, C::kNonNegative},
+      {"boost_scale", &D::boost_scale, C::kPositive}, {"boost_time", &D::boost_time, C::kNonNegative},
+      {"lost_distance", &D::lost_distance, C::kPositive}, {"aim_in_mouth", &D::aim_in_mouth},
+      {"aim_margin", &D::aim_margin, C::kNonNegative}, {"aim_angle_margin", &D::aim_angle_margin, C::kNonNegative},
+      {"finish_distance", &D::finish_distance, C::kNonNegative}};
+  return f;
 }
 
-void read_kick(const JsonNode& n, KickDef* k) {
-  n.require_object();
-  if (n.has("leg")) {
-    const JsonNode v = n.at("leg");
-    k->leg = v.string();
-    if (k->leg != "left" && k->leg != "right" && k->leg != "auto")
-      v.fail(fmt::format("expected \"left\", \"right\" or \"auto\", got \"{}\"", k->leg));
-  }
-  positive(n, "approach_speed", &k->approach_speed);
-  non_negative(n, "slow_distance", &k->slow_distance);
-  range(n, "window", &k->window);
-  positive(n, "lateral_window", &k->lateral_window);
-  positive(n, "duration_scale", &k->duration_scale);
-  number(n, "hip_bump", &k->hip_bump);
-  unit_interval(n, "hip_bump_phase", &k->hip_bump_phase);
-  positive(n, "hip_bump_width", &k->hip_bump_width);
-  number(n, "knee_bump", &k->knee_bump);
-  unit_interval(n, "knee_bump_phase", &k->knee_bump_phase);
-  positive(n, "knee_bump_width", &k->knee_bump_width);
-  unit_interval(n, "knee_snap_phase", &k->knee_snap_phase);
-  number(n, "knee_snap_max", &k->knee_snap_max);
-  gain_scale(n, "kick_knee_gain_scale", &k->kick_knee_gain_scale);
-  non_negative(n, "aim_gain", &k->aim_gain);
-  non_negative(n, "aim_limit", &k->aim_limit);
-  non_negative(n, "aim_lead", &k->aim_lead);
-  non_negative(n, "strike_offset_per_rad", &k->strike_offset_per_rad);
-  non_negative(n, "max_strike_offset", &k->max_strike_offset);
-  number(n, "inward_launch_bias", &k->inward_launch_bias);
-  unit_interval(n, "paced_step_weight", &k->paced_step_weight);
-  gain_scale(n, "post_hip_gain_scale", &k->post_hip_gain_scale);
-  gain_scale(n, "post_knee_gain_scale", &k->post_knee_gain_scale);
-  if (n.has("post_kick_steps")) {
-    const JsonNode v = n.at("post_kick_steps");
-    k->post_kick_steps = v.integer();
-    if (k->post_kick_steps < 0) v.fail("must be >= 0");
-  }
-  if (n.has("attempts")) {
-    const JsonNode v = n.at("attempts");
-    k->attempts = v.integer();
-    if (k->attempts < 1) v.fail("must be >= 1");
-  }
-  positive(n, "max_cross_error", &k->max_cross_error);
-  positive(n, "max_heading_error", &k->max_heading_error);
-  positive(n, "goal_distance_factor", &k->goal_distance_factor);
-  positive(n, "reference_speed", &k->reference_speed);
-  non_negative(n, "distance_speed_gain", &k->distance_speed_gain);
-  if (n.has("strength_by_distance")) {
-    const JsonNode t = n.at("strength_by_distance");
-    const std::size_t count = t.array_size();
-    if (count == 0) t.fail("must have at least one [distance, strength] point");
-    k->strength_by_distance.clear();
-    for (std::size_t i = 0; i < count; ++i) {
-      const JsonNode p = t.at(i);
-      p.array_size(2);
-      const double dist = p.at(std::size_t{0}).positive();
-      const double strength = p.at(std::size_t{1}).non_negative();
-      if (strength > 1.5) p.fail(fmt::format("strength must be <= 1.5, got {}", strength));
-      if (!k->strength_by_distance.empty() && dist <= k->strength_by_distance.back().x())
-        p.fail("distances must increase");
-      k->strength_by_distance.emplace_back(dist, strength);
+const Fields<KickDef>& kick_fields() {
+  using K = KickDef;
+  using C = Check;
+  static const Fields<K> f{
+      {"approach_speed", &K::approach_speed, C::kPositive}, {"slow_distance", &K::slow_distance, C::kNonNegative},
+      {"window", &K::window}, {"lateral_window", &K::lateral_window, C::kPositive},
+      {"max_ball_speed", &K::max_ball_speed, C::kPositive}, {"duration_scale", &K::duration_scale, C::kPositive},
+      {"hip_bump", &K::hip_bump}, {"hip_bump_phase", &K::hip_bump_phase, C::kUnit},
+      {"hip_bump_width", &K::hip_bump_width, C::kPositive}, {"knee_bump", &K::knee_bump},
+      {"knee_bump_phase", &K::knee_bump_phase, C::kUnit}, {"knee_bump_width", &K::knee_bump_width, C::kPositive},
+      {"knee_snap_phase", &K::knee_snap_phase, C::kUnit}, {"knee_snap_max", &K::knee_snap_max},
+      {"kick_knee_gain_scale", &K::kick_knee_gain_scale}, {"aim_gain", &K::aim_gain, C::kNonNegative},
+      {"aim_limit", &K::aim_limit, C::kNonNegative}, {"aim_lead", &K::aim_lead, C::kNonNegative},
+      {"strike_offset_per_rad", &K::strike_offset_per_rad, C::kNonNegative},
+      {"max_strike_offset", &K::max_strike_offset, C::kNonNegative}, {"inward_launch_bias", &K::inward_launch_bias},
+      {"stride_scale_range", &K::stride_scale_range}, {"stride_horizon", &K::stride_horizon, C::kNonNegative},
+      {"paced_step_weight", &K::paced_step_weight, C::kUnit}, {"paced_step_range", &K::paced_step_range},
+      {"step_length_range", &K::step_length_range}, {"step_length_rate", &K::step_length_rate, C::kUnit},
+      {"initial_step_length", &K::initial_step_length, C::kPositive},
+      {"post_hip_gain_scale", &K::post_hip_gain_scale}, {"post_knee_gain_scale", &K::post_knee_gain_scale},
+      {"post_kick_steps", &K::post_kick_steps, C::kAny, 0}, {"attempts", &K::attempts, C::kAny, 1},
+      {"rekick_ball_speed", &K::rekick_ball_speed, C::kNonNegative},
+      {"max_cross_error", &K::max_cross_error, C::kPositive},
+      {"max_heading_error", &K::max_heading_error, C::kPositive},
+      {"goal_distance_factor", &K::goal_distance_factor, C::kPositive},
+      {"reference_speed", &K::reference_speed, C::kPositive},
+      {"distance_speed_gain", &K::distance_speed_gain, C::kNonNegative}};
+  return f;
+}
+
+double checked_number(const JsonNode& v, Check check) {
+  switch (check) {
+    case Check::kPositive: return v.positive();
+    case Check::kNonNegative: return v.non_negative();
+    case Check::kUnit: {
+      const double x = v.number();
+      if (x < 0.0 || x > 1.0) v.fail(fmt::format("must be in [0, 1], got {}", x));
+      return x;
     }
+    case Check::kAny: break;
   }
+  return v.number();
+}
+
+template <typename Def>
+void read_field(const JsonNode& v, const Field<Def>& f, Def* def) {
+  if (auto m = std::get_if<double Def::*>(&f.member)) {
+    def->**m = checked_number(v, f.check);
+  } else if (auto m = std::get_if<bool Def::*>(&f.member)) {
+    def->**m = v.boolean();
+  } else if (auto m = std::get_if<int Def::*>(&f.member)) {
+    def->**m = v.integer();
+    if (def->**m < f.min_int) v.fail(fmt::format("must be >= {}", f.min_int));
+  } else if (auto m = std::get_if<Eigen::Vector2d Def::*>(&f.member)) {
+    // [lower, upper], both >= 0
+    v.array_size(2);
+    const double a = v.at(std::size_t{0}).non_negative(), b = v.at(std::size_t{1}).non_negative();
+    if (a >= b) v.fail(fmt::format("lower {} >= upper {}", a, b));
+    def->**m = {a, b};
+  } else if (auto m = std::get_if<GainScale Def::*>(&f.member)) {
+    // [on kp, on kd], both >= 0
+    v.array_size(2);
+    (def->**m).kp = v.at(std::size_t{0}).non_negative();
+    (def->**m).kd = v.at(std::size_t{1}).non_negative();
+  }
+}
+
+// Reads every field the node has; names in `missing` those it lacks.
+template <typename Def>
+void read_fields(const JsonNode& n, const Fields<Def>& fields, Def* def, std::vector<std::string>* missing) {
+  n.require_object();
+  for (const Field<Def>& f : fields) {
+    if (n.has(f.key)) read_field(n.at(f.key), f, def);
+    else if (missing) missing->push_back(n.path() + "/" + f.key);
+  }
+}
+
+template <typename Def>
+json write_fields(const Def& def, const Fields<Def>& fields) {
+  json out = json::object();
+  for (const Field<Def>& f : fields) {
+    std::visit(
+        [&](auto m) {
+          using T = std::decay_t<decltype(def.*m)>;
+          if constexpr (std::is_same_v<T, Eigen::Vector2d>) out[f.key] = {(def.*m).x(), (def.*m).y()};
+          else if constexpr (std::is_same_v<T, GainScale>) out[f.key] = {(def.*m).kp, (def.*m).kd};
+          else out[f.key] = def.*m;
+        },
+        f.member);
+  }
+  return out;
+}
+
+void read_leg(const JsonNode& n, KickDef* k, std::vector<std::string>* missing) {
+  if (!n.has("leg")) {
+    if (missing) missing->push_back(n.path() + "/leg");
+    return;
+  }
+  const JsonNode v = n.at("leg");
+  const std::string leg = v.string();
+  if (leg == "left") k->leg = KickLeg::kLeft;
+  else if (leg == "right") k->leg = KickLeg::kRight;
+  else if (leg == "auto") k->leg = KickLeg::kAuto;
+  else v.fail(fmt::format("expected \"left\", \"right\" or \"auto\", got \"{}\"", leg));
+}
+
+void read_strength_table(const JsonNode& n, KickDef* k, std::vector<std::string>* missing) {
+  if (!n.has("strength_by_distance")) {
+    if (missing) missing->push_back(n.path() + "/strength_by_distance");
+    return;
+  }
+  const JsonNode t = n.at("strength_by_distance");
+  const std::size_t count = t.array_size();
+  if (count == 0) t.fail("must have at least one [distance, strength] point");
+  k->strength_by_distance.clear();
+  for (std::size_t i = 0; i < count; ++i) {
+    const JsonNode p = t.at(i);
+    p.array_size(2);
+    const double dist = p.at(std::size_t{0}).positive();
+    const double strength = p.at(std::size_t{1}).non_negative();
+    if (strength > 1.5) p.fail(fmt::format("strength must be <= 1.5, got {}", strength));
+    if (!k->strength_by_distance.empty() && dist <= k->strength_by_distance.back().x())
+      p.fail("distances must increase");
+    k->strength_by_distance.emplace_back(dist, strength);
+  }
+}
+
+const char* leg_name(KickLeg leg) {
+  switch (leg) {
+    case KickLeg::kLeft: return "left";
+    case KickLeg::kRight: return "right";
+    case KickLeg::kAuto: return "auto";
+  }
+  return "auto";
 }
 
 }  // namespace
 
-SoccerControllerDef parse_soccer_controller(const std::string& json_text, const std::string& source) {
+SoccerControllerDef parse_soccer_controller(const std::string& json_text, const std::string& source,
+                                            std::vector<std::string>* missing) {
   const nlohmann::json doc = detail::parse_json_text(json_text, source);
   detail::ReadLog log;
   const JsonNode root(doc, "", source, &log);
@@ -173,11 +230,34 @@ SoccerControllerDef parse_soccer_controller(const std::string& json_text, const 
   SoccerControllerDef def;
   def.source = source;
   def.name = root.has("name") ? root.at("name").string() : source;
-  if (root.has("approach")) read_approach(root.at("approach"), &def.approach);
-  if (root.has("dribble")) read_dribble(root.at("dribble"), &def.dribble);
-  if (root.has("kick")) read_kick(root.at("kick"), &def.kick);
+  if (root.has("approach")) {
+    const JsonNode a = root.at("approach");
+    read_fields(a, approach_fields(), &def.approach, missing);
+    if (def.approach.speed > 3.0) a.at("speed").fail(fmt::format("must be <= 3 m/s, got {}", def.approach.speed));
+  }
+  if (root.has("dribble")) read_fields(root.at("dribble"), dribble_fields(), &def.dribble, missing);
+  if (root.has("kick")) {
+    const JsonNode k = root.at("kick");
+    read_fields(k, kick_fields(), &def.kick, missing);
+    read_leg(k, &def.kick, missing);
+    read_strength_table(k, &def.kick, missing);
+  }
   log.reject_unread(doc, source);
   return def;
+}
+
+std::string soccer_controller_to_json(const SoccerControllerDef& def) {
+  json kick = write_fields(def.kick, kick_fields());
+  kick["leg"] = leg_name(def.kick.leg);
+  json table = json::array();
+  for (const Eigen::Vector2d& p : def.kick.strength_by_distance) table.push_back({p.x(), p.y()});
+  kick["strength_by_distance"] = std::move(table);
+  const json doc{{"schema", "soccerbiped.soccer/1"},
+                 {"name", def.name},
+                 {"approach", write_fields(def.approach, approach_fields())},
+                 {"dribble", write_fields(def.dribble, dribble_fields())},
+                 {"kick", std::move(kick)}};
+  return doc.dump(2);
 }
 
 SoccerControllerDef load_soccer_controller_file(const std::string& path) {
@@ -186,5 +266,13 @@ SoccerControllerDef load_soccer_controller_file(const std::string& path) {
 
 SoccerControllerDef default_dribble_controller() { return parse_soccer_controller(kDribbleJson, "dribble.json"); }
 SoccerControllerDef default_kick_controller() { return parse_soccer_controller(kKickJson, "kick.json"); }
+const std::string& default_dribble_controller_json() {
+  static const std::string text(kDribbleJson);
+  return text;
+}
+const std::string& default_kick_controller_json() {
+  static const std::string text(kKickJson);
+  return text;
+}
 
 }  // namespace soccerbiped

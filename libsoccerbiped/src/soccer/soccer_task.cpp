@@ -28,7 +28,8 @@ SoccerTask::SoccerTask(const CharacterModel& model, SoccerControllerDef def, Soc
       kick_distance_(kick_distance),
       legs_(find_leg_joints(model, "soccer task")),
       approach_ctl_(def_.approach, ball),
-      kick_(def_.kick) {
+      kick_(def_.kick),
+      step_length_(def_.kick.initial_step_length) {
   for (int b = 0; b < static_cast<int>(model_.bodies.size()); ++b) {
     const FootSide f = model_.bodies[b].foot;
     if (f == FootSide::kNone) continue;
@@ -54,8 +55,8 @@ bool SoccerTask::leg_touches_ball(const CharacterState& s, Side leg) const {
 }
 
 Side SoccerTask::kick_leg(const ApproachOutput& a, const CharacterState& s) const {
-  if (def_.kick.leg == "left") return Side::kLeft;
-  if (def_.kick.leg == "right") return Side::kRight;
+  if (def_.kick.leg == KickLeg::kLeft) return Side::kLeft;
+  if (def_.kick.leg == KickLeg::kRight) return Side::kRight;
   // auto: the foot whose lane is nearer the ball.
   const Eigen::Vector2d n(-a.line_W.y(), a.line_W.x());
   auto lane_error = [&](Side side) {
@@ -65,7 +66,17 @@ Side SoccerTask::kick_leg(const ApproachOutput& a, const CharacterState& s) cons
 }
 
 WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, const GaitStatus& walk) {
-  const double t = s.time;
+  retarget(s, ball);
+  if (walk.steps_taken != last_steps_) on_touchdown(s, ball, walk);
+  // The swing foot's lateral direction: left of the heading the walk steers to.
+  const Eigen::Vector2d left(-std::sin(walk.heading_reference), std::cos(walk.heading_reference));
+  observe_contact(s, ball, left);
+  update_dribble_phase();
+  if (phase_ == TaskPhase::kDone && !done_heading_) done_heading_ = walk.heading_reference;
+  return command(s, ball, walk, left);
+}
+
+void SoccerTask::retarget(const CharacterState& s, const BallState& ball) {
   const Eigen::Vector2d p_com = s.p_WCom.head<2>();
   const double heading = heading_of(s.bodies[model_.root].q_WB);
   // Re-aim while going for the ball; hold the aim while dribbling, where a
@@ -73,146 +84,168 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
   if (mouth_ && skill_ == SoccerSkill::kDribble && def_.dribble.aim_in_mouth && phase_ != TaskPhase::kDribble) {
     target_W_ = aim_point(*mouth_, p_com, ball.p_WBl.head<2>());
   }
-  approach_ = approach_ctl_.update(p_com, s.v_WCom.head<2>(), heading, ball.p_WBl.head<2>(), ball.v_WBl.head<2>(), target_W_,
-                                   lane_offset(), phase_ != TaskPhase::kDribble, phase_ == TaskPhase::kApproach);
-  const Eigen::Vector2d g = approach_.line_W;
-  const Eigen::Vector2d n(-g.y(), g.x());
-  const Side swing = walk.swing;
-  // The swing foot's lateral direction: left of the heading the walk steers to.
-  const Eigen::Vector2d left(-std::sin(walk.heading_reference), std::cos(walk.heading_reference));
+  approach_ = approach_ctl_.update(p_com, s.v_WCom.head<2>(), heading, ball.p_WBl.head<2>(), ball.v_WBl.head<2>(),
+                                   target_W_, lane_offset(), phase_ != TaskPhase::kDribble,
+                                   phase_ == TaskPhase::kApproach);
+}
 
+void SoccerTask::on_touchdown(const CharacterState& s, const BallState& ball, const GaitStatus& walk) {
+  const bool first = last_steps_ < 0;
+  last_steps_ = walk.steps_taken;
+  tap_this_step_ = false;
+  advance_after_step(ball, walk);
+  stride_scale_ = 1.0;
+  const double next_step = next_step_length(s, walk);
+  if (!first && phase_ != TaskPhase::kDone && phase_ != TaskPhase::kRecover) plan_step(s, ball, walk, next_step);
+}
+
+void SoccerTask::advance_after_step(const BallState& ball, const GaitStatus& walk) {
+  if (kick_.active()) {
+    kick_.end();
+    if (kicked_ && skill_ == SoccerSkill::kDribble) {
+      kicked_ = false;  // a tap: follow the ball and tap again
+      phase_ = TaskPhase::kDribble;
+    } else if (kicked_) {
+      phase_ = TaskPhase::kRecover;
+      recover_steps_left_ = def_.kick.post_kick_steps;
+      done_heading_ = walk.heading_reference;
+    } else {
+      phase_ = TaskPhase::kApproach;  // the kick missed: try again
+    }
+  } else if (phase_ == TaskPhase::kRecover) {
+    if (--recover_steps_left_ <= 0) phase_ = TaskPhase::kDone;
+  } else if (phase_ == TaskPhase::kDone && may_kick_again() &&
+             ball.v_WBl.head<2>().norm() < def_.kick.rekick_ball_speed) {
+    // The ball stopped short: go and kick it again.
+    kicked_ = false;
+    done_heading_.reset();
+    phase_ = TaskPhase::kApproach;
+  }
+}
+
+double SoccerTask::next_step_length(const CharacterState& s, const GaitStatus& walk) {
+  const KickDef& k = def_.kick;
+  const Eigen::Vector2d& g = approach_.line_W;
+  const Eigen::Vector2d stance_ankle = s.joints[legs_.ankle_of(walk.stance)].anchor_W.head<2>();
+  if (last_stance_ankle_W_) {
+    const double length = (stance_ankle - *last_stance_ankle_W_).dot(g);
+    if (length > k.step_length_range.x() && length < k.step_length_range.y())
+      step_length_ += k.step_length_rate * (length - step_length_);
+  }
+  last_stance_ankle_W_ = stance_ankle;
+  if (last_touchdown_time_ >= 0.0) step_time_ = s.time - last_touchdown_time_;
+  last_touchdown_time_ = s.time;
+  // The next step's length if the walker keeps its pace: the running mean
+  // lags when it speeds up out of a turn and the kick window is missed.
+  const double v_along = s.v_WCom.head<2>().dot(g);
+  const double paced = v_along > k.paced_step_range.x() && step_time_ > 0.0
+                           ? std::clamp(v_along * step_time_, k.paced_step_range.x(), k.paced_step_range.y())
+                           : step_length_;
+  const double w = k.paced_step_weight;
+  return w * paced + (1.0 - w) * step_length_;
+}
+
+void SoccerTask::plan_step(const CharacterState& s, const BallState& ball, const GaitStatus& walk, double next_step) {
+  const KickDef& k = def_.kick;
+  const Eigen::Vector2d& g = approach_.line_W;
+  const Eigen::Vector2d n(-g.y(), g.x());
+  const Eigen::Vector2d b = ball.p_WBl.head<2>();
+  const double ahead = (b - s.joints[legs_.ankle_of(walk.stance)].anchor_W.head<2>()).dot(g);
+  const double lateral = (b - s.joints[legs_.ankle_of(walk.swing)].anchor_W.head<2>()).dot(n);
   // Kicks, and the dribble's taps when they are gentle kicks.
   const bool striker = skill_ == SoccerSkill::kKick || (skill_ == SoccerSkill::kDribble && def_.dribble.kick_taps);
-  // Touch-down: the step that just began may become a kick or a tap.
-  if (walk.steps_taken != last_steps_) {
-    const bool first = last_steps_ < 0;
-    last_steps_ = walk.steps_taken;
-    tap_this_step_ = false;
-    if (kick_.active()) {
-      kick_.end();
-      if (kicked_ && skill_ == SoccerSkill::kDribble) {
-        kicked_ = false;  // a tap: follow the ball and tap again
-        phase_ = TaskPhase::kDribble;
-      } else if (kicked_) {
-        phase_ = TaskPhase::kRecover;
-        recover_steps_left_ = def_.kick.post_kick_steps;
-        done_heading_ = walk.heading_reference;
-      } else {
-        phase_ = TaskPhase::kApproach;  // the kick missed: try again
-      }
-    } else if (phase_ == TaskPhase::kRecover) {
-      if (--recover_steps_left_ <= 0) phase_ = TaskPhase::kDone;
-    } else if (phase_ == TaskPhase::kDone && may_kick_again() && ball.v_WBl.head<2>().norm() < 0.2) {
-      // The ball stopped short: go and kick it again.
-      kicked_ = false;
-      done_heading_.reset();
-      phase_ = TaskPhase::kApproach;
-    }
-    stride_scale_ = 1.0;
-    const Eigen::Vector2d stance_ankle_now = s.joints[legs_.ankle_of(walk.stance)].anchor_W.head<2>();
-    if (last_stance_ankle_W_) {
-      const double length = (stance_ankle_now - *last_stance_ankle_W_).dot(g);
-      if (length > 0.15 && length < 0.9) step_length_ += 0.3 * (length - step_length_);
-    }
-    last_stance_ankle_W_ = stance_ankle_now;
-    if (last_touchdown_time_ >= 0.0) step_time_ = t - last_touchdown_time_;
-    last_touchdown_time_ = t;
-    // The next step's length if the walker keeps its pace: the running mean
-    // lags when it speeds up out of a turn and the kick window is missed.
-    const double v_along = s.v_WCom.head<2>().dot(g);
-    const double paced = v_along > 0.2 && step_time_ > 0.0 ? std::clamp(v_along * step_time_, 0.2, 0.7) : step_length_;
-    const double w = def_.kick.paced_step_weight;
-    const double next_step = w * paced + (1.0 - w) * step_length_;
-    if (!first && phase_ != TaskPhase::kDone && phase_ != TaskPhase::kRecover) {
-      const Eigen::Vector2d stance_ankle = s.joints[legs_.ankle_of(walk.stance)].anchor_W.head<2>();
-      const Eigen::Vector2d swing_ankle = s.joints[legs_.ankle_of(swing)].anchor_W.head<2>();
-      const Eigen::Vector2d b = ball.p_WBl.head<2>();
-      const double ahead = (b - stance_ankle).dot(g);
-      const double lateral = (b - swing_ankle).dot(n);
-      // "auto" kicks with whichever leg is about to swing.
-      const bool kicker_swings = def_.kick.leg == "auto" || swing == kick_leg(approach_, s);
-      const bool well_aligned = approach_.aligned && std::abs(approach_.cross) < def_.kick.max_cross_error &&
-                                std::abs(approach_.heading_error) < def_.kick.max_heading_error;
-      if (striker && !kicked_ && !finished_ && well_aligned && kicker_swings &&
-          ahead >= def_.kick.window.x() && ahead <= def_.kick.window.y() &&
-          std::abs(lateral) <= def_.kick.lateral_window && ball.v_WBl.head<2>().norm() < 0.5) {
-        const double distance =
-            kick_distance_ ? *kick_distance_ : def_.kick.goal_distance_factor * (target_W_ - b).norm();
-        // Close to the goal the dribble's last touch is a shot.
-        const bool shot = skill_ == SoccerSkill::kKick || (target_W_ - b).norm() < def_.dribble.finish_distance;
-        const double strength =
-            shot ? kick_strength_for_distance(def_.kick, distance, v_along) : def_.dribble.tap_strength;
-        kick_.begin(strength);
-        if (skill_ == SoccerSkill::kDribble) ++taps_;
-        KickRecord k;
-        k.start_time = t;
-        k.strength = strength;
-        k.com_speed = v_along;
-        k.leg = swing;
-        // A centred strike sends the ball a little inward of the foot (measured):
-        // the strike point is chosen from where a centred strike would send it.
-        const double inward = swing == Side::kRight ? def_.kick.inward_launch_bias : -def_.kick.inward_launch_bias;
-        k.strike = choose_strike_point(b, ball_.radius, walk.heading_reference + inward, target_W_,
-                                       def_.kick.strike_offset_per_rad, def_.kick.max_strike_offset);
-        kicks_.push_back(k);
-        phase_ = TaskPhase::kKick;
-      } else if (striker && !kicked_ && !finished_ && approach_.aligned && ahead > 0.0 &&
-                 ahead < 4.0) {
-        // Stride adjustment: time the steps so that a foot lands with the ball
-        // in the window ahead of it while the kicking leg is the one to swing.
-        const Side kicker = def_.kick.leg == "auto" ? swing : kick_leg(approach_, s);
-        const double target = 0.5 * (def_.kick.window.x() + def_.kick.window.y());
-        // The foot now swinging lands next; it is the support foot unless it kicks.
-        const bool lands_as_support = swing != kicker || def_.kick.leg == "auto";
-        const double to_go = ahead - target;  // from the stance ankle to where the support foot should land
-        const int min_steps = lands_as_support ? 1 : 2;
-        if (to_go > 0.0) {
-          const int parity = def_.kick.leg == "auto" ? 1 : 2;
-          const int extra = std::max(0, static_cast<int>(std::lround((to_go / next_step - min_steps) / parity)));
-          const double steps = min_steps + parity * extra;
-          stride_scale_ = std::clamp(to_go / (steps * next_step), 0.75, 1.25);
-        } else {
-          stride_scale_ = 0.75;
-        }
-      } else if (skill_ == SoccerSkill::kDribble && phase_ == TaskPhase::kDribble && def_.dribble.tap &&
-                 ahead >= def_.dribble.tap_window.x() && ahead <= def_.dribble.tap_window.y() &&
-                 std::abs(lateral) <= def_.dribble.tap_lateral_window) {
-        tap_this_step_ = true;
-        ++taps_;
-      }
-    }
+  const bool may_strike = striker && !kicked_ && !finished_;
+  // "auto" kicks with whichever leg is about to swing.
+  const bool kicker_swings = k.leg == KickLeg::kAuto || walk.swing == kick_leg(approach_, s);
+  const bool well_aligned = approach_.aligned && std::abs(approach_.cross) < k.max_cross_error &&
+                            std::abs(approach_.heading_error) < k.max_heading_error;
+  if (may_strike && well_aligned && kicker_swings && ahead >= k.window.x() && ahead <= k.window.y() &&
+      std::abs(lateral) <= k.lateral_window && ball.v_WBl.head<2>().norm() < k.max_ball_speed) {
+    start_kick(s, ball, walk);
+  } else if (may_strike && approach_.aligned && ahead > 0.0 && ahead < k.stride_horizon) {
+    stride_scale_ = stride_scale_for(ahead, next_step, walk.swing, s);
+  } else if (skill_ == SoccerSkill::kDribble && phase_ == TaskPhase::kDribble && def_.dribble.tap &&
+             ahead >= def_.dribble.tap_window.x() && ahead <= def_.dribble.tap_window.y() &&
+             std::abs(lateral) <= def_.dribble.tap_lateral_window) {
+    tap_this_step_ = true;
+    ++taps_;
   }
+}
 
+void SoccerTask::start_kick(const CharacterState& s, const BallState& ball, const GaitStatus& walk) {
+  const KickDef& kd = def_.kick;
+  const Eigen::Vector2d b = ball.p_WBl.head<2>();
+  const double v_along = s.v_WCom.head<2>().dot(approach_.line_W);
+  const double distance = kick_distance_ ? *kick_distance_ : kd.goal_distance_factor * (target_W_ - b).norm();
+  // Close to the goal the dribble's last touch is a shot.
+  const bool shot = skill_ == SoccerSkill::kKick || (target_W_ - b).norm() < def_.dribble.finish_distance;
+  const double strength = shot ? kick_strength_for_distance(kd, distance, v_along) : def_.dribble.tap_strength;
+  kick_.begin(strength);
+  if (skill_ == SoccerSkill::kDribble) ++taps_;
+  KickRecord k;
+  k.start_time = s.time;
+  k.strength = strength;
+  k.com_speed = v_along;
+  k.leg = walk.swing;
+  // A centred strike sends the ball a little inward of the foot (measured):
+  // the strike point is chosen from where a centred strike would send it.
+  const double inward = walk.swing == Side::kRight ? kd.inward_launch_bias : -kd.inward_launch_bias;
+  k.strike = choose_strike_point(b, ball_.radius, walk.heading_reference + inward, target_W_, kd.strike_offset_per_rad,
+                                 kd.max_strike_offset);
+  kicks_.push_back(k);
+  phase_ = TaskPhase::kKick;
+}
+
+double SoccerTask::stride_scale_for(double ahead, double next_step, Side swing, const CharacterState& s) const {
+  // Time the steps so that a foot lands with the ball in the window ahead of
+  // it while the kicking leg is the one to swing.
+  const KickDef& k = def_.kick;
+  const bool any_leg = k.leg == KickLeg::kAuto;
+  const Side kicker = any_leg ? swing : kick_leg(approach_, s);
+  const double target = 0.5 * (k.window.x() + k.window.y());
+  // The foot now swinging lands next; it is the support foot unless it kicks.
+  const bool lands_as_support = swing != kicker || any_leg;
+  const double to_go = ahead - target;  // from the stance ankle to where the support foot should land
+  if (!(to_go > 0.0)) return k.stride_scale_range.x();
+  const int min_steps = lands_as_support ? 1 : 2;
+  const int parity = any_leg ? 1 : 2;
+  const int extra = std::max(0, static_cast<int>(std::lround((to_go / next_step - min_steps) / parity)));
+  const double steps = min_steps + parity * extra;
+  return std::clamp(to_go / (steps * next_step), k.stride_scale_range.x(), k.stride_scale_range.y());
+}
+
+void SoccerTask::observe_contact(const CharacterState& s, const BallState& ball, const Eigen::Vector2d& left) {
   // Ball contact: kick bookkeeping, and the dribble's short gain boost.
   const bool touching = leg_touches_ball(s, Side::kLeft) || leg_touches_ball(s, Side::kRight);
-  if (touching && !touching_) boost_until_ = t + def_.dribble.boost_time;
+  if (touching && !touching_) boost_until_ = s.time + def_.dribble.boost_time;
   touching_ = touching;
-  if (kick_.active() && !kicks_.empty()) {
-    KickRecord& k = kicks_.back();
-    const bool leg_touch = leg_touches_ball(s, k.leg);
-    if (leg_touch && !k.contact_time) {
-      k.contact_time = t;
-      const BodyState& toe = s.bodies[toe_body_[static_cast<int>(k.leg)]];
-      k.foot_speed = toe.v_WB.norm();
-      k.contact_p_W = ball.p_WBl;
-      k.contact_offset = (toe.p_WB.head<2>() - ball.p_WBl.head<2>()).dot(left);
-      k.toe_yaw = heading_of(toe.q_WB);
-      k.toe_motion_direction = std::atan2(toe.v_WB.y(), toe.v_WB.x());
-    }
-    if (kick_.observe_contact(leg_touch)) kicked_ = true;
+  if (!kick_.active() || kicks_.empty()) return;
+  KickRecord& k = kicks_.back();
+  const bool leg_touch = leg_touches_ball(s, k.leg);
+  if (leg_touch && !k.contact_time) {
+    k.contact_time = s.time;
+    const BodyState& toe = s.bodies[toe_body_[index_of(k.leg)]];
+    k.foot_speed = toe.v_WB.norm();
+    k.contact_p_W = ball.p_WBl;
+    k.contact_offset = (toe.p_WB.head<2>() - ball.p_WBl.head<2>()).dot(left);
+    k.toe_yaw = heading_of(toe.q_WB);
+    k.toe_motion_direction = std::atan2(toe.v_WB.y(), toe.v_WB.x());
   }
+  if (kick_.observe_contact(leg_touch)) kicked_ = true;
+}
 
-  // Task transitions outside kicks.
-  if (skill_ == SoccerSkill::kDribble && phase_ != TaskPhase::kDone) {
-    const bool close = approach_.aligned && approach_.distance < def_.dribble.lost_distance;
-    if (phase_ == TaskPhase::kApproach && close) phase_ = TaskPhase::kDribble;
-    if (phase_ == TaskPhase::kDribble && !close) {
-      phase_ = TaskPhase::kApproach;
-      ++re_approaches_;
-    }
+void SoccerTask::update_dribble_phase() {
+  if (skill_ != SoccerSkill::kDribble || phase_ == TaskPhase::kDone) return;
+  const bool close = approach_.aligned && approach_.distance < def_.dribble.lost_distance;
+  if (phase_ == TaskPhase::kApproach && close) phase_ = TaskPhase::kDribble;
+  if (phase_ == TaskPhase::kDribble && !close) {
+    phase_ = TaskPhase::kApproach;
+    ++re_approaches_;
   }
-  if (phase_ == TaskPhase::kDone && !done_heading_) done_heading_ = walk.heading_reference;
+}
 
+WalkCommand SoccerTask::command(const CharacterState& s, const BallState& ball, const GaitStatus& walk,
+                                const Eigen::Vector2d& left) const {
   WalkCommand c;
   c.ball_step = tap_this_step_ || phase_ == TaskPhase::kKick;
   c.heading = approach_.heading;
@@ -228,7 +261,7 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
     case TaskPhase::kKick: {
       c.speed = def_.kick.approach_speed;
       const KickRecord& k = kicks_.back();
-      const BodyState& toe = s.bodies[toe_body_[static_cast<int>(k.leg)]];
+      const BodyState& toe = s.bodies[toe_body_[index_of(k.leg)]];
       const double error_y = (ball.p_WBl.head<2>() - toe.p_WB.head<2>()).dot(left) + k.strike.offset;
       const double error_rate_y = (ball.v_WBl.head<2>() - toe.v_WB.head<2>()).dot(left);
       c.swing = kick_.adjust(walk.phase, error_y, error_rate_y);
@@ -240,29 +273,31 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
     case TaskPhase::kApproach:
       if (skill_ == SoccerSkill::kKick && approach_.distance < def_.kick.slow_distance)
         c.speed = std::min(c.speed, def_.kick.approach_speed);
-      if (tap_this_step_ || t < boost_until_ || stride_scale_ != 1.0) {
-        SwingAdjust a;
-        a.duration_scale = stride_scale_;
-        if (tap_this_step_ && !touching_) {
-          // Aim the tapping toe at the ball's centre, across the line only as far as the limit.
-          a.duration_scale = def_.dribble.tap_duration_scale;
-          const Eigen::Vector2d toe = s.bodies[toe_body_[static_cast<int>(swing)]].p_WB.head<2>();
-          const StrikePoint strike = choose_strike_point(ball.p_WBl.head<2>(), ball_.radius, walk.heading_reference,
-                                                         target_W_, def_.kick.strike_offset_per_rad,
-                                                         def_.kick.max_strike_offset);
-          const double error_y = (ball.p_WBl.head<2>() - toe).dot(left) + strike.offset;
-          a.hip_roll = std::clamp(def_.dribble.tap_aim_gain * error_y, -def_.dribble.tap_aim_limit,
-                                  def_.dribble.tap_aim_limit);
-        }
-        if (t < boost_until_ && def_.dribble.boost_scale != 1.0) {
-          a.hip_gain_scale = GainScale{def_.dribble.boost_scale, def_.dribble.boost_scale};
-          a.knee_gain_scale = a.hip_gain_scale;
-        }
-        c.swing = a;
-      }
+      if (tap_this_step_ || s.time < boost_until_ || stride_scale_ != 1.0) c.swing = walking_swing(s, ball, walk, left);
       break;
   }
   return c;
+}
+
+SwingAdjust SoccerTask::walking_swing(const CharacterState& s, const BallState& ball, const GaitStatus& walk,
+                                      const Eigen::Vector2d& left) const {
+  SwingAdjust a;
+  a.duration_scale = stride_scale_;
+  if (tap_this_step_ && !touching_) {
+    // Aim the tapping toe at the ball's centre, across the line only as far as the limit.
+    a.duration_scale = def_.dribble.tap_duration_scale;
+    const Eigen::Vector2d toe = s.bodies[toe_body_[index_of(walk.swing)]].p_WB.head<2>();
+    const StrikePoint strike = choose_strike_point(ball.p_WBl.head<2>(), ball_.radius, walk.heading_reference,
+                                                   target_W_, def_.kick.strike_offset_per_rad,
+                                                   def_.kick.max_strike_offset);
+    const double error_y = (ball.p_WBl.head<2>() - toe).dot(left) + strike.offset;
+    a.hip_roll = std::clamp(def_.dribble.tap_aim_gain * error_y, -def_.dribble.tap_aim_limit, def_.dribble.tap_aim_limit);
+  }
+  if (s.time < boost_until_ && def_.dribble.boost_scale != 1.0) {
+    a.hip_gain_scale = GainScale{def_.dribble.boost_scale, def_.dribble.boost_scale};
+    a.knee_gain_scale = a.hip_gain_scale;
+  }
+  return a;
 }
 
 }  // namespace soccerbiped

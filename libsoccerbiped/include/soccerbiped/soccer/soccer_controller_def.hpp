@@ -1,15 +1,15 @@
 #pragma once
 /// @file
 /// The soccer skills' parameters as data (controllers/dribble.json and
-/// controllers/kick.json): ball approach, dribble and kick. Every field has
-/// the default below, so a file need only name what it changes.
+/// controllers/kick.json): ball approach, dribble and kick. The defaults here
+/// are the shipped files' (approach and kick: kick.json; dribble:
+/// dribble.json), and the shipped files name every field (both checked by a
+/// unit test), so a file of one's own need only name what it changes.
 
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
-
-#include <optional>
 
 #include "soccerbiped/control/walk_command.hpp"
 
@@ -17,33 +17,43 @@ namespace soccerbiped {
 
 /// Walking to a point behind the ball on the line ball → target, then along it.
 struct ApproachDef {
-  /// "line": reach the line behind the ball, then follow it side-stepping (the
-  /// kick's run-up). "pursuit": head for a point behind the ball that moves
-  /// farther back and out the more the walker is off the line (the dribble:
-  /// it keeps walking through the ball toward the goal).
-  std::string mode = "line";
   double speed = 0.9;              ///< walking speed far from the ball [m/s]
-  double near_speed = 0.7;         ///< speed within near_distance of the ball [m/s]
+  double near_speed = 0.9;         ///< speed within near_distance of the ball [m/s]
   double near_distance = 1.5;      ///< [m]
   /// The COM path runs this far to the left of the ball's line (+ = left of
   /// the direction of play) [m]: it puts the ball in one foot's lane.
-  double lane_offset = 0.05;
-  double behind_distance = 0.8;    ///< the approach point behind the ball [m]
+  double lane_offset = 0.0;
+  double behind_distance = 1.0;    ///< the approach point behind the ball [m]
   double side_clearance = 0.7;     ///< how wide to pass a ball to get behind it [m]
-  /// Within this cross-track error [m] (plus 0.3 m per m of distance behind the
-  /// ball) the walker is on the line and corrects by side-stepping.
-  double on_line_tolerance = 0.35;
-  double lateral_gain = 1.5;       ///< sideways speed per metre of cross-track error [1/s]
-  double max_lateral_speed = 0.3;  ///< [m/s]
+  /// Within this cross-track error [m], plus tolerance_growth per m of
+  /// distance behind the ball, the walker is on the line and corrects by side-stepping.
+  double on_line_tolerance = 0.3;
+  double tolerance_growth = 0.3;   ///< [m/m]
+  /// Behind the ball means along < −(behind_margin + behind_slope·max(0, |cross| − behind_deadband)) [m]:
+  /// far enough back for the cross-track error left to be closed before the ball.
+  double behind_margin = 0.3, behind_slope = 1.2, behind_deadband = 0.15;
+  double facing_tolerance = 0.7;   ///< facing along the line: heading error below this [rad]
+  double aligned_behind = 0.05;    ///< aligned (a kick may start) only this far behind the ball or more [m]
+  double max_cross_speed = 0.4;    ///< on the line only while the cross-track speed is below this [m/s]
+  double lateral_gain = 0.8;       ///< sideways speed per metre of cross-track error [1/s]
+  double max_lateral_speed = 0.35; ///< [m/s]
   /// Sideways speed per m/s of cross-track velocity (damping) [1].
   double lateral_damping = 0.6;
-  double heading_gain = 0.8;       ///< heading offset per metre of cross-track error [rad/m]
-  double max_heading_offset = 0.4; ///< [rad]
+  double heading_gain = 0.3;       ///< heading offset per metre of cross-track error [rad/m]
+  double max_heading_offset = 0.15; ///< [rad]
+  /// Off the line: steer by the cross-track error predicted this far ahead [s]
+  /// (the walk turns at a bounded rate), steer_gain rad per m, at most max_steer_offset.
+  double steer_lookahead = 1.2, steer_gain = 0.7, max_steer_offset = 0.8;
+  /// Level with the ball: pass it side_clearance to the side and this far behind it [m].
+  double pass_behind = 0.3;
+  /// Going round, a ball within avoid_ahead [m] ahead and avoid_width [m] of the
+  /// walker's line turns it away by avoid_turn [rad].
+  double avoid_ahead = 1.2, avoid_width = 0.5, avoid_turn = 0.8;
   double intercept_speed = 0.8;    ///< walker speed assumed when predicting a rolling ball [m/s]
   /// Turning first: the speed falls linearly from full at a heading error of
   /// turn_slow.x() to turn_speed at turn_slow.y() [rad], so a walker facing
   /// away turns near the spot instead of on a wide arc past the line.
-  Eigen::Vector2d turn_slow{1.2, 1.2};
+  Eigen::Vector2d turn_slow{0.5, 1.2};
   double turn_speed = 0.3;         ///< [m/s]
   /// Within this distance of the ball and off the lane by more than
   /// stop_cross_error [m], walk on the spot, face along the line and side-step
@@ -51,6 +61,8 @@ struct ApproachDef {
   double stop_distance = 0.0;
   double stop_cross_error = 0.2;
   double stop_lateral_speed = 0.5;  ///< [m/s]
+  /// The stop applies only this far behind the ball or more, and within stop_max_cross of its line [m].
+  double stop_behind = 0.15, stop_max_cross = 1.2;
 };
 
 /// Dribbling: walking through the ball along the line toward the goal.
@@ -64,7 +76,7 @@ struct DribbleDef {
   /// strength, aimed at the goal, started with the kick's alignment gate and
   /// stride adjustment. Off: taps only shorten and aim the walking swing.
   bool kick_taps = true;
-  double tap_strength = 0.3;
+  double tap_strength = 0.2;
   Eigen::Vector2d tap_window{0.1, 0.4};
   double tap_lateral_window = 0.12;  ///< [m]
   double tap_duration_scale = 0.95;
@@ -86,61 +98,79 @@ struct DribbleDef {
   double finish_distance = 0.0;
 };
 
+/// Which leg kicks: a fixed one, or the one about to swing with the ball in its lane.
+enum class KickLeg { kLeft, kRight, kAuto };
+
 /// A kick: a walking step reshaped into a strike.
 struct KickDef {
-  std::string leg = "right";       ///< "left", "right" or "auto" (the foot whose lane holds the ball)
-  double approach_speed = 0.6;     ///< speed over the last metres [m/s]
+  KickLeg leg = KickLeg::kAuto;
+  double approach_speed = 0.9;     ///< speed over the last metres [m/s]
   double slow_distance = 2.0;      ///< [m]
   /// The kick step starts at a touch-down that leaves the ball this far ahead
   /// of the new stance ankle [m], with the ball within lateral_window of the
-  /// kicking foot's lane.
+  /// kicking foot's lane, rolling slower than max_ball_speed [m/s].
   Eigen::Vector2d window{0.12, 0.5};
-  double lateral_window = 0.15;    ///< [m]
+  double lateral_window = 0.3;     ///< [m]
+  double max_ball_speed = 0.5;     ///< [m/s]
   double duration_scale = 0.8;     ///< the kick step is this much shorter
   /// Swing hip flexion bump a·exp(−((φ−c)/w)²) (a < 0 flexes) and knee pre-flex bump.
   double hip_bump = -0.8, hip_bump_phase = 0.6, hip_bump_width = 0.2;
   double knee_bump = 0.8, knee_bump_phase = 0.45, knee_bump_width = 0.2;
   double knee_snap_phase = 0.5;    ///< from here the knee target is capped at knee_snap_max
   double knee_snap_max = 0.1;      ///< [rad]
-  /// The swing knee's gains during the strike, on the walk's (the default: the
-  /// walk's 450/45 N·m/rad).
+  /// The swing knee's gains during the strike, on the walk's (1: the walk's 450/45 N·m/rad).
   GainScale kick_knee_gain_scale{1.0, 1.0};
   /// Coronal aim: hip roll per metre of foot-to-strike-point lateral error, and its limit.
-  double aim_gain = 4.0, aim_limit = 0.25;
+  double aim_gain = 8.0, aim_limit = 0.35;
   /// Look-ahead of the aim [s]: the error aimed at is e + lead·de/dt, so the
   /// hip's lag does not leave the toe overshooting or short at contact.
-  double aim_lead = 0.0;
+  double aim_lead = 0.035;
   /// Lateral strike offset per radian of wanted deflection [m/rad] (strike the
   /// ball's right side to send it left): about 1/5.4 per the soccer spike.
   double strike_offset_per_rad = 0.18;
   double max_strike_offset = 0.04; ///< [m]
   /// How far inward of the foot's direction a centred strike sends the ball
   /// (a right foot sends it left) [rad]; the strike point corrects for it.
-  double inward_launch_bias = 0.0;
-  /// Stride adjustment predicts the next step as this share of "current pace ×
-  /// last step time" plus the rest of the running mean step length [0, 1].
+  double inward_launch_bias = 0.05;
+  /// Stride adjustment: the steps before the kick are timed within
+  /// stride_scale_range (duration scales) so a foot lands with the ball in
+  /// the window, from stride_horizon [m] before the ball on.
+  Eigen::Vector2d stride_scale_range{0.75, 1.25};
+  double stride_horizon = 4.0;     ///< [m]
+  /// It predicts the next step as this share of "current pace × last step
+  /// time" (held in paced_step_range [m]) plus the rest of the running mean
+  /// step length [0, 1].
   double paced_step_weight = 1.0;
+  Eigen::Vector2d paced_step_range{0.2, 0.7};
+  /// The running mean: steps of step_length_range [m] count, at this rate per step, from initial_step_length [m].
+  Eigen::Vector2d step_length_range{0.15, 0.9};
+  double step_length_rate = 0.3;
+  double initial_step_length = 0.45;
   /// After the ball leaves the foot: plain walking targets with the swing hip's
-  /// and knee's gains scaled so until touch-down (the default: 800/60 on the
-  /// walk's 300/30 hip, 600/40 on its 450/45 knee).
+  /// and knee's gains scaled so until touch-down (800/60 on the walk's 300/30
+  /// hip, 600/40 on its 450/45 knee).
   GainScale post_hip_gain_scale{8.0 / 3.0, 2.0}, post_knee_gain_scale{4.0 / 3.0, 8.0 / 9.0};
   int post_kick_steps = 3;         ///< walking steps counted as recovery
-  /// Kicks allowed: a ball that stops short of the goal is approached and kicked again.
+  /// Kicks allowed: a ball that stops short of the goal (slower than
+  /// rekick_ball_speed [m/s]) is approached and kicked again.
   int attempts = 3;
+  double rekick_ball_speed = 0.2;
   /// The kick starts only this well aligned: |cross-track error| [m] and |heading error| [rad].
   double max_cross_error = 0.2, max_heading_error = 0.35;
   /// Commanded distance [m] → strength in [0, 1.5] scaling the bumps; a table,
   /// linear between points (calibrated: the ball's rest distance on both engines).
-  std::vector<Eigen::Vector2d> strength_by_distance{{5.0, 0.5}, {11.0, 1.0}, {20.0, 1.2}};
+  std::vector<Eigen::Vector2d> strength_by_distance{
+      {2.0, 0.1},   {2.69, 0.2},  {3.59, 0.3},  {4.74, 0.4},  {6.19, 0.5},  {8.0, 0.6},
+      {10.21, 0.7}, {12.89, 0.8}, {16.09, 0.9}, {19.87, 1.0}, {24.27, 1.1}, {29.3, 1.2}};
   /// The same strength sends the ball farther when the walker comes in
   /// faster (measured on both engines: about 1.45 in log distance per m/s of COM speed). The
   /// table holds for `reference_speed` [m/s]; at COM speed v along the strike
   /// line the commanded distance is looked up as d·exp(−gain·(v − reference_speed)).
   double reference_speed = 1.0;
-  double distance_speed_gain = 0.0;  ///< [1/(m/s)]; 0: no compensation
+  double distance_speed_gain = 1.45;  ///< [1/(m/s)]; 0: no compensation
   /// Toward a goal the kick is planned for this many times the distance to
   /// it, so the ball still rolls briskly at the line.
-  double goal_distance_factor = 1.5;
+  double goal_distance_factor = 2.1;
 };
 
 struct SoccerControllerDef {

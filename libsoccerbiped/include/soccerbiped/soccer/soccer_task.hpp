@@ -71,6 +71,20 @@ class SoccerTask {
   const SoccerControllerDef& def() const { return def_; }
 
  private:
+  // The steps of update().
+  void retarget(const CharacterState& s, const BallState& ball);
+  void on_touchdown(const CharacterState& s, const BallState& ball, const GaitStatus& walk);
+  void advance_after_step(const BallState& ball, const GaitStatus& walk);
+  double next_step_length(const CharacterState& s, const GaitStatus& walk);
+  void plan_step(const CharacterState& s, const BallState& ball, const GaitStatus& walk, double next_step);
+  void start_kick(const CharacterState& s, const BallState& ball, const GaitStatus& walk);
+  double stride_scale_for(double ahead, double next_step, Side swing, const CharacterState& s) const;
+  void observe_contact(const CharacterState& s, const BallState& ball, const Eigen::Vector2d& left);
+  void update_dribble_phase();
+  WalkCommand command(const CharacterState& s, const BallState& ball, const GaitStatus& walk,
+                      const Eigen::Vector2d& left) const;
+  SwingAdjust walking_swing(const CharacterState& s, const BallState& ball, const GaitStatus& walk,
+                            const Eigen::Vector2d& left) const;
   bool leg_touches_ball(const CharacterState& s, Side leg) const;
   double lane_offset() const;
   Side kick_leg(const ApproachOutput& a, const CharacterState& s) const;
@@ -91,7 +105,7 @@ class SoccerTask {
   std::array<int, 2> toe_body_{-1, -1};
   int last_steps_ = -1;
   double stride_scale_ = 1.0;      ///< duration scale of this step (kick: stride adjustment)
-  double step_length_ = 0.45;      ///< running estimate of one step's length [m]
+  double step_length_ = 0.45;      ///< running estimate of one step's length [m] (KickDef::initial_step_length)
   double step_time_ = 0.0;         ///< duration of the last step [s]
   double last_touchdown_time_ = -1.0;
   std::optional<Eigen::Vector2d> last_stance_ankle_W_;
