@@ -15,6 +15,7 @@ packages=(
   libbenchmark-dev                   # Google Benchmark: tests/benchmarks
   libglfw3-dev libgl-dev libpng-dev  # soccerbiped-view (optional): window, OpenGL, PNG frames
   xvfb xauth                         # xvfb-run: the viewer's screenshot tests without a display
+  python3                            # tests/style: the function-length check
 )
 
 missing=()

@@ -42,6 +42,21 @@ set_tests_properties("layers: no include crosses a layer the wrong way"
   "layers: the check names an upward include, an engine header in the core and a backend reading control"
   PROPERTIES LABELS layers)
 
+# ---- style: no function in the core longer than 80 lines -------------------
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  file(GLOB_RECURSE _sb_core_sources ${PROJECT_SOURCE_DIR}/libsoccerbiped/src/*.cpp
+    ${PROJECT_SOURCE_DIR}/libsoccerbiped/src/*.hpp ${PROJECT_SOURCE_DIR}/libsoccerbiped/include/*.hpp)
+  add_test(NAME "style: no function in libsoccerbiped is longer than 80 lines"
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/style/function_length.py 80 ${_sb_core_sources})
+  add_test(NAME "style: the length check names a function of 82 lines"
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=${Python3_EXECUTABLE}
+      "-DARGS=${CMAKE_CURRENT_SOURCE_DIR}/style/function_length.py|80|${CMAKE_CURRENT_SOURCE_DIR}/style/fixture_long_function.cpp"
+      -DSTATUS=1 "-DPATTERN=fixture_long_function.cpp:2: a function of 82 lines \\(at most 80\\)" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.cmake)
+  set_tests_properties("style: no function in libsoccerbiped is longer than 80 lines"
+    "style: the length check names a function of 82 lines" PROPERTIES LABELS layers)
+endif()
+
 # ---- backend contract suite: the same tests on every built backend -------
 add_library(soccerbiped_test_support STATIC support/test_backends.cpp support/test_models.cpp)
 target_include_directories(soccerbiped_test_support PUBLIC support)

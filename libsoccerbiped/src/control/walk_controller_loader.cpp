@@ -96,6 +96,156 @@ Side read_side(const JsonNode& node) {
   node.fail(fmt::format("unknown side '{}' (expected left or right)", s));
 }
 
+void read_pd_mode(const JsonNode& root, WalkControllerDef* def) {
+  if (!root.has("pd_mode")) return;
+  const std::string mode = root.at("pd_mode").string();
+  if (mode == "explicit") def->pd_mode = PdMode::kExplicit;
+  else if (mode == "stable") def->pd_mode = PdMode::kStable;
+  else root.at("pd_mode").fail(fmt::format("unknown PD mode '{}' (expected explicit or stable)", mode));
+}
+
+// Gains: a default, the root, and per joint; "*Name" means lName and rName.
+void read_all_gains(const JsonNode& gains, const CharacterModel& model, WalkControllerDef* def) {
+  JointGainsDef base = gains.has("default") ? read_gains(gains.at("default"), JointGainsDef{}) : JointGainsDef{};
+  def->joint_gains.assign(model.joints.size(), base);
+  if (gains.has("root")) def->root_gains = read_gains(gains.at("root"), def->root_gains);
+  if (!gains.has("joints")) return;
+  const JsonNode joints = gains.at("joints");
+  joints.require_object();
+  for (auto it = joints.raw().begin(); it != joints.raw().end(); ++it) {
+    const JsonNode g = joints.at(it.key().c_str());
+    std::vector<std::string> names;
+    if (!it.key().empty() && it.key()[0] == '*') names = {"l" + it.key().substr(1), "r" + it.key().substr(1)};
+    else names = {it.key()};
+    for (const std::string& name : names) {
+      const int j = model.joint_index(name);
+      if (j < 0) g.fail(fmt::format("unknown joint '{}' in character '{}'", name, model.name));
+      def->joint_gains[j] = read_gains(g, base);
+    }
+  }
+}
+
+void read_steering(const JsonNode& s, SteeringDef* st) {
+  st->default_speed = optional_number(s, "default_speed", st->default_speed);
+  st->speed_gain = optional_number(s, "speed_gain", st->speed_gain);
+  st->speed_correction_limit = optional_number(s, "speed_correction_limit", st->speed_correction_limit);
+  st->lateral_gain = optional_number(s, "lateral_gain", st->lateral_gain);
+  st->lateral_correction_limit = optional_number(s, "lateral_correction_limit", st->lateral_correction_limit);
+  st->heading_rate = optional_number(s, "heading_rate", st->heading_rate);
+  st->swing_frame_lead = optional_number(s, "swing_frame_lead", st->swing_frame_lead);
+  if (st->heading_rate <= 0) s.at("heading_rate").fail("must be > 0");
+  if (!s.has("schedule")) return;
+  const JsonNode sched = s.at("schedule");
+  const std::size_t n = sched.array_size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const JsonNode p = sched.at(i);
+    SpeedPoint pt;
+    pt.speed = p.at("speed").number();
+    pt.duration_scale = p.at("duration_scale").positive();
+    pt.v_des = p.at("v_des").number();
+    if (i > 0 && !(pt.speed > st->schedule.back().speed)) p.at("speed").fail("schedule speeds must increase");
+    st->schedule.push_back(pt);
+  }
+}
+
+void read_balance(const JsonNode& b, WalkControllerDef* def) {
+  const std::string name = b.string();
+  if (name == "simbicon") def->balance = BalanceStrategyKind::kSimbicon;
+  else b.fail(fmt::format("unknown balance strategy '{}' (expected simbicon)", name));
+}
+
+void read_footstep(const JsonNode& f, FootstepDef* fs) {
+  if (f.has("time_scale")) {
+    const JsonNode r = f.at("time_scale");
+    r.array_size(2);
+    fs->time_scale_min = r.at(std::size_t{0}).positive();
+    fs->time_scale_max = r.at(std::size_t{1}).positive();
+    if (!(fs->time_scale_min <= 1.0 && fs->time_scale_max >= 1.0))
+      r.fail(fmt::format("must contain 1, got [{}, {}]", fs->time_scale_min, fs->time_scale_max));
+  }
+  for (auto [key, value] : {std::pair{"length_rate", &fs->length_rate}, {"length_bias_limit", &fs->length_bias_limit},
+                            {"width_gain", &fs->width_gain}, {"width_bias_limit", &fs->width_bias_limit}}) {
+    *value = optional_number(f, key, *value);
+    if (*value < 0.0 || *value > 1.0) f.at(key).fail(fmt::format("must be in [0, 1], got {}", *value));
+  }
+}
+
+// A number of the fel section that must pass `ok`, else `message`.
+template <typename Ok>
+void read_checked(const JsonNode& f, const char* key, double* out, Ok ok, const char* message) {
+  if (!f.has(key)) return;
+  *out = f.at(key).number();
+  if (!ok(*out)) f.at(key).fail(message);
+}
+
+void read_fel(const JsonNode& f, FelDef* fel) {
+  if (f.has("enabled")) fel->enabled = f.at("enabled").boolean();
+  if (f.has("bins")) {
+    fel->bins = f.at("bins").integer();
+    if (fel->bins < 20 || fel->bins > 1000) f.at("bins").fail(fmt::format("must be in [20, 1000], got {}", fel->bins));
+  }
+  if (f.has("learn_swing_leg")) fel->learn_swing_leg = f.at("learn_swing_leg").boolean();
+  read_checked(f, "min_gravity_ratio", &fel->min_gravity_ratio, [](double v) { return v >= 0 && std::isfinite(v); },
+               "must be a finite number >= 0");
+  read_checked(f, "rate", &fel->rate, [](double v) { return v > 0 && v <= 1; }, "must be in (0, 1]");
+  read_checked(f, "max_heading_error", &fel->max_heading_error, [](double v) { return v > 0 && v <= M_PI; },
+               "must be in (0, pi] rad");
+  if (f.has("ball_aware")) fel->ball_aware = f.at("ball_aware").boolean();
+  read_checked(f, "impact_window", &fel->impact_window, [](double v) { return v > 0 && v <= 2; },
+               "must be in (0, 2] s");
+}
+
+GaitStateDef read_state(const JsonNode& s, std::string* next_name) {
+  GaitStateDef gs;
+  gs.name = s.at("name").string();
+  gs.duration = s.at("duration").positive();
+  const std::string transition = s.at("transition").string();
+  if (transition == "time") gs.transition = GaitStateDef::Transition::kTime;
+  else if (transition == "foot_contact") gs.transition = GaitStateDef::Transition::kFootContact;
+  else s.at("transition").fail(fmt::format("unknown transition '{}' (expected time or foot_contact)", transition));
+  if (s.has("min_phase")) {
+    gs.min_phase = s.at("min_phase").number();
+    if (gs.min_phase < 0 || gs.min_phase >= 1) s.at("min_phase").fail("must be in [0, 1)");
+  }
+  const std::string stance = s.at("stance").string();
+  if (stance == "reverse") gs.stance = GaitStateDef::StanceRule::kReverse;
+  else if (stance == "same") gs.stance = GaitStateDef::StanceRule::kSame;
+  else if (stance == "left") gs.stance = GaitStateDef::StanceRule::kLeft;
+  else if (stance == "right") gs.stance = GaitStateDef::StanceRule::kRight;
+  else s.at("stance").fail(fmt::format("unknown stance rule '{}' (expected reverse, same, left or right)", stance));
+  *next_name = s.at("next").string();
+  const JsonNode trajs = s.at("trajectories");
+  const std::size_t nt = trajs.array_size();
+  for (std::size_t t = 0; t < nt; ++t) gs.trajectories.push_back(read_trajectory(trajs.at(t)));
+  return gs;
+}
+
+// The states, linked by name, and where the walk starts.
+void read_states(const JsonNode& root, WalkControllerDef* def) {
+  const JsonNode states = root.at("states");
+  const std::size_t ns = states.array_size();
+  if (ns == 0) states.fail("a controller needs at least one state");
+  std::vector<std::string> next_names(ns);
+  for (std::size_t i = 0; i < ns; ++i) def->states.push_back(read_state(states.at(i), &next_names[i]));
+  auto state_index = [&](const std::string& name) {
+    for (std::size_t i = 0; i < def->states.size(); ++i)
+      if (def->states[i].name == name) return static_cast<int>(i);
+    return -1;
+  };
+  for (std::size_t i = 0; i < ns; ++i) {
+    def->states[i].next = state_index(next_names[i]);
+    if (def->states[i].next < 0) states.at(i).at("next").fail(fmt::format("unknown state '{}'", next_names[i]));
+  }
+  if (!root.has("start")) return;
+  const JsonNode start = root.at("start");
+  if (start.has("state")) {
+    const std::string name = start.at("state").string();
+    def->start_state = state_index(name);
+    if (def->start_state < 0) start.at("state").fail(fmt::format("unknown state '{}'", name));
+  }
+  if (start.has("stance")) def->start_stance = read_side(start.at("stance"));
+}
+
 WalkControllerDef parse_document(const nlohmann::json& doc, const std::string& source,
                                  const CharacterModel& model) {
   detail::ReadLog log;
@@ -104,169 +254,17 @@ WalkControllerDef parse_document(const nlohmann::json& doc, const std::string& s
   const std::string schema = root.at("schema").string();
   if (schema != kSchema)
     root.at("schema").fail(fmt::format("unsupported schema '{}' (expected '{}')", schema, kSchema));
-
   WalkControllerDef def;
   def.source = source;
   def.name = root.at("name").string();
-  if (root.has("pd_mode")) {
-    const std::string mode = root.at("pd_mode").string();
-    if (mode == "explicit") def.pd_mode = PdMode::kExplicit;
-    else if (mode == "stable") def.pd_mode = PdMode::kStable;
-    else root.at("pd_mode").fail(fmt::format("unknown PD mode '{}' (expected explicit or stable)", mode));
-  }
+  read_pd_mode(root, &def);
   if (root.has("contact_force")) def.contact_force = root.at("contact_force").positive();
-
-  // Gains: a default, the root, and per joint; "*Name" means lName and rName.
-  const JsonNode gains = root.at("gains");
-  JointGainsDef base = gains.has("default") ? read_gains(gains.at("default"), JointGainsDef{}) : JointGainsDef{};
-  def.joint_gains.assign(model.joints.size(), base);
-  if (gains.has("root")) def.root_gains = read_gains(gains.at("root"), def.root_gains);
-  if (gains.has("joints")) {
-    const JsonNode joints = gains.at("joints");
-    joints.require_object();
-    for (auto it = joints.raw().begin(); it != joints.raw().end(); ++it) {
-      const JsonNode g = joints.at(it.key().c_str());
-      std::vector<std::string> names;
-      if (!it.key().empty() && it.key()[0] == '*') names = {"l" + it.key().substr(1), "r" + it.key().substr(1)};
-      else names = {it.key()};
-      for (const std::string& name : names) {
-        const int j = model.joint_index(name);
-        if (j < 0) g.fail(fmt::format("unknown joint '{}' in character '{}'", name, model.name));
-        def.joint_gains[j] = read_gains(g, base);
-      }
-    }
-  }
-
-  if (root.has("steering")) {
-    const JsonNode s = root.at("steering");
-    SteeringDef& st = def.steering;
-    st.default_speed = optional_number(s, "default_speed", st.default_speed);
-    st.speed_gain = optional_number(s, "speed_gain", st.speed_gain);
-    st.speed_correction_limit = optional_number(s, "speed_correction_limit", st.speed_correction_limit);
-    st.lateral_gain = optional_number(s, "lateral_gain", st.lateral_gain);
-    st.lateral_correction_limit = optional_number(s, "lateral_correction_limit", st.lateral_correction_limit);
-    st.heading_rate = optional_number(s, "heading_rate", st.heading_rate);
-    st.swing_frame_lead = optional_number(s, "swing_frame_lead", st.swing_frame_lead);
-    if (st.heading_rate <= 0) s.at("heading_rate").fail("must be > 0");
-    if (s.has("schedule")) {
-      const JsonNode sched = s.at("schedule");
-      const std::size_t n = sched.array_size();
-      for (std::size_t i = 0; i < n; ++i) {
-        const JsonNode p = sched.at(i);
-        SpeedPoint pt;
-        pt.speed = p.at("speed").number();
-        pt.duration_scale = p.at("duration_scale").positive();
-        pt.v_des = p.at("v_des").number();
-        if (i > 0 && !(pt.speed > st.schedule.back().speed)) p.at("speed").fail("schedule speeds must increase");
-        st.schedule.push_back(pt);
-      }
-    }
-  }
-
-  if (root.has("balance")) {
-    const JsonNode b = root.at("balance");
-    const std::string name = b.string();
-    if (name == "simbicon") def.balance = BalanceStrategyKind::kSimbicon;
-    else b.fail(fmt::format("unknown balance strategy '{}' (expected simbicon)", name));
-  }
-
-  if (root.has("footstep")) {
-    const JsonNode f = root.at("footstep");
-    FootstepDef& fs = def.footstep;
-    if (f.has("time_scale")) {
-      const JsonNode r = f.at("time_scale");
-      r.array_size(2);
-      fs.time_scale_min = r.at(std::size_t{0}).positive();
-      fs.time_scale_max = r.at(std::size_t{1}).positive();
-      if (!(fs.time_scale_min <= 1.0 && fs.time_scale_max >= 1.0))
-        r.fail(fmt::format("must contain 1, got [{}, {}]", fs.time_scale_min, fs.time_scale_max));
-    }
-    for (auto [key, value] : {std::pair{"length_rate", &fs.length_rate}, {"length_bias_limit", &fs.length_bias_limit},
-                              {"width_gain", &fs.width_gain}, {"width_bias_limit", &fs.width_bias_limit}}) {
-      *value = optional_number(f, key, *value);
-      if (*value < 0.0 || *value > 1.0) f.at(key).fail(fmt::format("must be in [0, 1], got {}", *value));
-    }
-  }
-
-  if (root.has("fel")) {
-    const JsonNode f = root.at("fel");
-    if (f.has("enabled")) def.fel.enabled = f.at("enabled").boolean();
-    if (f.has("bins")) {
-      def.fel.bins = f.at("bins").integer();
-      if (def.fel.bins < 20 || def.fel.bins > 1000)
-        f.at("bins").fail(fmt::format("must be in [20, 1000], got {}", def.fel.bins));
-    }
-    if (f.has("learn_swing_leg")) def.fel.learn_swing_leg = f.at("learn_swing_leg").boolean();
-    if (f.has("min_gravity_ratio")) {
-      def.fel.min_gravity_ratio = f.at("min_gravity_ratio").number();
-      if (!(def.fel.min_gravity_ratio >= 0 && std::isfinite(def.fel.min_gravity_ratio)))
-        f.at("min_gravity_ratio").fail("must be a finite number >= 0");
-    }
-    if (f.has("rate")) {
-      def.fel.rate = f.at("rate").number();
-      if (!(def.fel.rate > 0 && def.fel.rate <= 1)) f.at("rate").fail("must be in (0, 1]");
-    }
-    if (f.has("max_heading_error")) {
-      def.fel.max_heading_error = f.at("max_heading_error").number();
-      if (!(def.fel.max_heading_error > 0 && def.fel.max_heading_error <= M_PI))
-        f.at("max_heading_error").fail("must be in (0, pi] rad");
-    }
-    if (f.has("ball_aware")) def.fel.ball_aware = f.at("ball_aware").boolean();
-    if (f.has("impact_window")) {
-      def.fel.impact_window = f.at("impact_window").number();
-      if (!(def.fel.impact_window > 0 && def.fel.impact_window <= 2))
-        f.at("impact_window").fail("must be in (0, 2] s");
-    }
-  }
-
-  const JsonNode states = root.at("states");
-  const std::size_t ns = states.array_size();
-  if (ns == 0) states.fail("a controller needs at least one state");
-  std::vector<std::string> next_names;
-  for (std::size_t i = 0; i < ns; ++i) {
-    const JsonNode s = states.at(i);
-    GaitStateDef gs;
-    gs.name = s.at("name").string();
-    gs.duration = s.at("duration").positive();
-    const std::string transition = s.at("transition").string();
-    if (transition == "time") gs.transition = GaitStateDef::Transition::kTime;
-    else if (transition == "foot_contact") gs.transition = GaitStateDef::Transition::kFootContact;
-    else s.at("transition").fail(fmt::format("unknown transition '{}' (expected time or foot_contact)", transition));
-    if (s.has("min_phase")) {
-      gs.min_phase = s.at("min_phase").number();
-      if (gs.min_phase < 0 || gs.min_phase >= 1) s.at("min_phase").fail("must be in [0, 1)");
-    }
-    const std::string stance = s.at("stance").string();
-    if (stance == "reverse") gs.stance = GaitStateDef::StanceRule::kReverse;
-    else if (stance == "same") gs.stance = GaitStateDef::StanceRule::kSame;
-    else if (stance == "left") gs.stance = GaitStateDef::StanceRule::kLeft;
-    else if (stance == "right") gs.stance = GaitStateDef::StanceRule::kRight;
-    else s.at("stance").fail(fmt::format("unknown stance rule '{}' (expected reverse, same, left or right)", stance));
-    next_names.push_back(s.at("next").string());
-    const JsonNode trajs = s.at("trajectories");
-    const std::size_t nt = trajs.array_size();
-    for (std::size_t t = 0; t < nt; ++t) gs.trajectories.push_back(read_trajectory(trajs.at(t)));
-    def.states.push_back(std::move(gs));
-  }
-  auto state_index = [&](const std::string& name) {
-    for (std::size_t i = 0; i < def.states.size(); ++i)
-      if (def.states[i].name == name) return static_cast<int>(i);
-    return -1;
-  };
-  for (std::size_t i = 0; i < ns; ++i) {
-    def.states[i].next = state_index(next_names[i]);
-    if (def.states[i].next < 0)
-      states.at(i).at("next").fail(fmt::format("unknown state '{}'", next_names[i]));
-  }
-  if (root.has("start")) {
-    const JsonNode start = root.at("start");
-    if (start.has("state")) {
-      const std::string name = start.at("state").string();
-      def.start_state = state_index(name);
-      if (def.start_state < 0) start.at("state").fail(fmt::format("unknown state '{}'", name));
-    }
-    if (start.has("stance")) def.start_stance = read_side(start.at("stance"));
-  }
+  read_all_gains(root.at("gains"), model, &def);
+  if (root.has("steering")) read_steering(root.at("steering"), &def.steering);
+  if (root.has("balance")) read_balance(root.at("balance"), &def);
+  if (root.has("footstep")) read_footstep(root.at("footstep"), &def.footstep);
+  if (root.has("fel")) read_fel(root.at("fel"), &def.fel);
+  read_states(root, &def);
   log.reject_unread(doc, source);
   return def;
 }
