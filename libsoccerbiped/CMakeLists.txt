@@ -27,6 +27,7 @@ add_library(soccerbiped_core
   src/model/kinematics.cpp
   src/model/leg_ik.cpp
   src/world/backend_registry.cpp
+  src/world/contact_rules.cpp
   src/world/world_config.cpp
   src/control/ball_impact.cpp
   src/control/curve.cpp

@@ -196,3 +196,27 @@ TEST_CASE("large torques do not push the waist, neck or hips past their limits")
     }
   }
 }
+
+TEST_CASE("a force at a point of a body pushes its COM and turns it about the COM by r x F") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  auto world = backends().create(backend, space_config());
+  const CharacterModel box = soccerbiped::testing::single_body_model();  // 2 kg, I = (0.02, 0.03, 0.04) kg·m²
+  const CharacterId id = world->add_character(box, box.default_pose);
+  CharacterState s;
+  world->read_character_state(id, &s);
+  // 4 N up, 0.1 m ahead of the COM (+x): r × F = (0, −0.4, 0) N·m.
+  const Eigen::Vector3d f_W(0.0, 0.0, 4.0);
+  const Eigen::Vector3d p_W = s.bodies[0].p_WB + Eigen::Vector3d(0.1, 0.0, 0.0);
+  const int steps = 20;  // 0.01 s: the body turns by little, so r stays put
+  for (int i = 0; i < steps; ++i) {
+    world->add_body_force_at(id, 0, f_W, p_W);
+    world->step(kDt);
+  }
+  world->read_character_state(id, &s);
+  const double t = steps * kDt;
+  CHECK(s.bodies[0].v_WB.z() == Approx(4.0 / 2.0 * t).epsilon(0.01));
+  CHECK(s.bodies[0].w_WB.y() == Approx(-0.4 / 0.03 * t).epsilon(0.02));
+  CHECK(std::abs(s.bodies[0].w_WB.x()) < 1e-6);
+  CHECK(std::abs(s.bodies[0].w_WB.z()) < 1e-6);
+}

@@ -21,6 +21,7 @@
 
 #include "soccerbiped/model/data_error.hpp"
 #include "soccerbiped/model/kinematics.hpp"
+#include "soccerbiped/world/contact_rules.hpp"
 
 namespace soccerbiped::bullet {
 namespace {
@@ -28,6 +29,7 @@ namespace {
 static_assert(sizeof(btScalar) == sizeof(double), "SoccerBiped needs Bullet in double precision");
 
 // Stored in btCollisionObject user indices: kind, owner, body.
+// 1 + ObjectKind: Bullet leaves 0 for objects it makes itself.
 enum Kind { kGround = 1, kCharacter = 2, kBall = 3, kBox = 4 };
 
 btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
@@ -37,9 +39,9 @@ Eigen::Quaterniond eig(const btQuaternion& q) { return Eigen::Quaterniond(q.w(),
 
 int kind_of(const btCollisionObject* o) { return o->getUserIndex(); }
 
-ContactPartner partner_of(int kind) {
-  return kind == kGround ? ContactPartner::kGround : kind == kBall ? ContactPartner::kBall : ContactPartner::kOther;
-}
+// User indices of collision objects: 1 + ObjectKind (0 is Bullet's default).
+ObjectKind object_kind(int kind) { return static_cast<ObjectKind>(kind - 1); }
+ContactPartner partner_of(int kind) { return contact_partner(object_kind(kind)); }
 
 // A multibody world that stamps the core's contact materials onto every
 // contact point between collision detection and the solve.
@@ -81,12 +83,8 @@ class MaterialWorld final : public btMultiBodyDynamicsWorld {
 
  private:
   const ContactMaterial& material(int a, int b) const {
-    auto is = [&](int x, int y) { return (a == x && b == y) || (a == y && b == x); };
-    if (is(kCharacter, kGround)) return config_->character_ground;
-    if (is(kBall, kGround)) return config_->ball_ground;
-    if (is(kBall, kCharacter)) return config_->ball_character;
-    if (is(kBall, kBall) || is(kBall, kBox)) return config_->ball_other;
-    return config_->character_other;
+    const ContactMaterial* m = contact_material(*config_, object_kind(a), object_kind(b));
+    return m ? *m : config_->character_other;  // static pairs never reach the solver
   }
 
   const WorldConfig* config_;
@@ -339,9 +337,6 @@ class BulletWorld final : public World {
     add_body_torque(ch, body, bt((p - com).cross(f)));
   }
 
-  void add_ball_force(BallId id, const Eigen::Vector3d& f) override {
-    balls_.at(id.index)->body->applyCentralForce(bt(f));
-  }
 
   void set_ball_state(BallId id, const BallState& s) override {
     Ball& ball = *balls_.at(id.index);
@@ -402,7 +397,6 @@ class BulletWorld final : public World {
   }
 
   bool exact_ball_joint_limits() const override { return false; }
-  int character_count() const override { return static_cast<int>(characters_.size()); }
   const CharacterModel& character_model(CharacterId id) const override {
     return characters_.at(id.index)->model;
   }

@@ -19,6 +19,7 @@
 
 #include "soccerbiped/model/data_error.hpp"
 #include "soccerbiped/model/kinematics.hpp"
+#include "soccerbiped/world/contact_rules.hpp"
 
 namespace soccerbiped::ode {
 namespace {
@@ -26,7 +27,7 @@ namespace {
 static_assert(sizeof(dReal) == sizeof(double), "SoccerBiped needs ODE built in double precision");
 
 // What a geom belongs to; stored as the geom's user data.
-enum class Kind { kGround, kCharacter, kBall, kBox };
+using Kind = ObjectKind;
 struct GeomTag {
   Kind kind = Kind::kGround;
   int owner = -1;  // character or ball index
@@ -61,9 +62,7 @@ void init_ode_once() {
   dAllocateODEDataForThread(dAllocateMaskAll);
 }
 
-ContactPartner partner_of(Kind k) {
-  return k == Kind::kGround ? ContactPartner::kGround : k == Kind::kBall ? ContactPartner::kBall : ContactPartner::kOther;
-}
+ContactPartner partner_of(Kind k) { return contact_partner(k); }
 
 class OdeWorld final : public World {
  public:
@@ -191,9 +190,6 @@ class OdeWorld final : public World {
                        p.y(), p.z());
   }
 
-  void add_ball_force(BallId id, const Eigen::Vector3d& f) override {
-    dBodyAddForce(balls_.at(id.index).body, f.x(), f.y(), f.z());
-  }
 
   void set_ball_state(BallId id, const BallState& s) override {
     Ball& ball = balls_.at(id.index);
@@ -251,7 +247,6 @@ class OdeWorld final : public World {
     return s;
   }
 
-  int character_count() const override { return static_cast<int>(characters_.size()); }
   const CharacterModel& character_model(CharacterId id) const override {
     return characters_.at(id.index)->model;
   }
@@ -453,16 +448,7 @@ class OdeWorld final : public World {
     c->surface.mode |= dContactFDir1 | dContactMu2;
   }
 
-  const ContactMaterial* material(Kind a, Kind b) const {
-    auto is = [&](Kind x, Kind y) { return (a == x && b == y) || (a == y && b == x); };
-    if (is(Kind::kCharacter, Kind::kGround)) return &config_.character_ground;
-    if (is(Kind::kCharacter, Kind::kCharacter) || is(Kind::kCharacter, Kind::kBox))
-      return &config_.character_other;
-    if (is(Kind::kBall, Kind::kGround)) return &config_.ball_ground;
-    if (is(Kind::kBall, Kind::kCharacter)) return &config_.ball_character;
-    if (is(Kind::kBall, Kind::kBall) || is(Kind::kBall, Kind::kBox)) return &config_.ball_other;
-    return nullptr;
-  }
+  const ContactMaterial* material(Kind a, Kind b) const { return contact_material(config_, a, b); }
 
   ContactForces* record_for(const GeomTag* t) {
     if (t->kind == Kind::kCharacter) return &characters_[t->owner]->contact[t->body];

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// SIMBICON's balance (the seed's): linear feedback on the swing hip (and the
+/// SIMBICON's balance: linear feedback on the swing hip (and the
 /// stance ankle) from the COM's place and velocity over the stance foot,
 ///   Δθ = c_d·clamp(d) + c_v·clamp(v − v_ref),
 /// per sagittal and coronal plane of the heading frame. The landing point is

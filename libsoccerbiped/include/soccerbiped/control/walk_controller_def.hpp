@@ -93,7 +93,7 @@ struct SteeringDef {
 };
 
 /// Which balance strategy decides where and when the swing foot lands
-/// (BalanceStrategy): "simbicon", the seed's linear feedback on the swing hip.
+/// (BalanceStrategy): "simbicon", SIMBICON's linear feedback on the swing hip.
 enum class BalanceStrategyKind { kSimbicon };
 
 /// Commanded footsteps under the simbicon strategy (WalkCommand::footstep_C). The balance-feedback swing is
@@ -132,7 +132,7 @@ struct FelDef {
   /// tables it came back as a yaw torque against the next turn, and the
   /// dribble (which turns all the time) circled instead of scoring.
   double max_heading_error = 0.2;
-  /// Ball-aware learning (seed §IV-A: FEL that knows the ball's proximity,
+  /// Ball-aware learning (FEL that knows the ball's proximity,
   /// mass and contact force). Steps whose swing plays the ball
   /// (WalkCommand::ball_step: a tap or a kick, chosen because the ball is near)
   /// learn in tables of their own. For impact_window after a foot–ball contact

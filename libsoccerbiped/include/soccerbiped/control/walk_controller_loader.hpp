@@ -18,7 +18,7 @@ WalkControllerDef parse_walk_controller(const std::string& json_text, const std:
 /// The built-in walk (data/controllers/walk.json): one mirrored state per step.
 WalkControllerDef default_walk_controller(const CharacterModel& model);
 const std::string& default_walk_controller_json();
-/// The seed's 4-state walk (data/controllers/walk4.json): per step a timed
+/// The 4-state walk of SIMBICON's soccer extension (data/controllers/walk4.json): per step a timed
 /// state, then one that ends at swing-foot contact.
 const std::string& four_state_walk_controller_json();
 

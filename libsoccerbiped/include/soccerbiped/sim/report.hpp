@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The report of one run (DESIGN.md's "soccerbiped.report/1"): outcome,
+/// The report of one run (schema "soccerbiped.report/1"): outcome,
 /// walk, ball, goal, kick and taps, and the samples tools plot from.
 
 #include <cstdint>

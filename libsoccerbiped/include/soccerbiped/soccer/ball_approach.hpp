@@ -3,7 +3,7 @@
 /// Ball approach: walk to a point behind the ball on the line ball → target,
 /// then along that line with the ball in one foot's lane. Heading steers far
 /// from the line; near it, side-stepping corrects the cross-track error, so
-/// the walker can stay square to the line (the dribble spike's missing piece).
+/// the walker can stay square to the line instead of weaving on its heading.
 /// A rolling ball is intercepted where the rolling law says it will be.
 
 #include <Eigen/Core>

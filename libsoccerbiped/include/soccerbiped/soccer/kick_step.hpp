@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// One kick: a walking step reshaped into a strike (the soccer spike's walk-kick).
+/// One kick: a walking step reshaped into a strike.
 /// The swing hip flexes further and the knee pre-flexes then snaps straight,
 /// the step is shorter (a faster swing), the foot is aimed laterally at the
 /// strike point and the knee is stiffened along its motion through contact.

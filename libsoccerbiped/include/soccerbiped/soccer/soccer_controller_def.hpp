@@ -126,7 +126,7 @@ struct KickDef {
   /// hip's lag does not leave the toe overshooting or short at contact.
   double aim_lead = 0.035;
   /// Lateral strike offset per radian of wanted deflection [m/rad] (strike the
-  /// ball's right side to send it left): about 1/5.4 per the soccer spike.
+  /// ball's right side to send it left): about 1/5.4 as measured on this biped (strike_aim.hpp).
   double strike_offset_per_rad = 0.18;
   double max_strike_offset = 0.04; ///< [m]
   /// How far inward of the foot's direction a centred strike sends the ball

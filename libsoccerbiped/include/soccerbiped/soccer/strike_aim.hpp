@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// Where on the ball to strike (the seed's "segment of the ball"): striking
+/// Where on the ball to strike (which "segment of the ball"): striking
 /// the ball right of its centre sends it left of the foot's direction, and the
-/// reverse. Measured on this biped (soccer spike): about 5.4 rad of deflection
+/// reverse. Measured on this biped: about 5.4 rad of deflection
 /// per metre of contact offset beyond ±1.5 cm, weaker near the centre.
 
 #include <Eigen/Core>

@@ -52,7 +52,6 @@ class World {
   /// A force [N], W, applied at world point p_W [m] of a body. Until the next step.
   virtual void add_body_force_at(CharacterId id, int body, const Eigen::Vector3d& f_W,
                                  const Eigen::Vector3d& p_W) = 0;
-  virtual void add_ball_force(BallId id, const Eigen::Vector3d& f_W) = 0;
   /// Teleport a ball (release, reset). Its contact record is cleared.
   virtual void set_ball_state(BallId id, const BallState& state) = 0;
 
@@ -68,7 +67,6 @@ class World {
   /// backend's header for what it does instead).
   virtual bool exact_ball_joint_limits() const { return true; }
 
-  virtual int character_count() const = 0;
   virtual const CharacterModel& character_model(CharacterId id) const = 0;
   /// Simulated time [s] and steps taken since creation.
   virtual double time() const = 0;
