@@ -11,8 +11,10 @@ function(sb_embed file symbol)
   set(SB_EMBEDDED_SOURCES ${SB_EMBEDDED_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/embedded_${symbol}.cpp PARENT_SCOPE)
 endfunction()
 sb_embed(characters/biped90.json kBiped90Json)
+sb_embed(characters/biped90_human_feet.json kBiped90HumanFeetJson)
 sb_embed(controllers/walk.json kWalkJson)
 sb_embed(controllers/walk4.json kWalk4StateJson)
+sb_embed(controllers/walk_capture_point.json kWalkCapturePointJson)
 sb_embed(controllers/dribble.json kDribbleJson)
 sb_embed(controllers/kick.json kKickJson)
 
@@ -30,6 +32,8 @@ add_library(soccerbiped_core
   src/world/contact_rules.cpp
   src/world/world_config.cpp
   src/control/ball_impact.cpp
+  src/control/balance_strategy.cpp
+  src/control/capture_point_balance.cpp
   src/control/curve.cpp
   src/control/feedback_error_learning.cpp
   src/control/pd_servo.cpp
@@ -40,6 +44,8 @@ add_library(soccerbiped_core
   src/control/servo_bank.cpp
   src/control/simbicon_balance.cpp
   src/control/steering.cpp
+  src/control/step_timing.cpp
+  src/control/swing_trajectory.cpp
   src/control/target_pose.cpp
   src/control/walk_controller.cpp
   src/control/walk_controller_loader.cpp

@@ -20,6 +20,7 @@ add_executable(soccerbiped_unit_tests
   unit/test_run_plot.cpp
   unit/test_soccer.cpp
   unit/test_statistics.cpp
+  unit/test_step_timing.cpp
   unit/test_walk_stages.cpp
   support/state_builder.cpp)
 target_link_libraries(soccerbiped_unit_tests PRIVATE soccerbiped_test_main SoccerBiped::core soccerbiped_program_support

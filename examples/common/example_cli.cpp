@@ -4,11 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include "soccerbiped/model/character_loader.hpp"
+#include "soccerbiped_programs/balance_choice.hpp"
 #include "soccerbiped_programs/cli_values.hpp"
 #include "soccerbiped/model/data_error.hpp"
 #include "soccerbiped_programs/run_plot.hpp"
@@ -27,12 +29,17 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--seed", o.seed, "seed for any randomness")->capture_default_str();
   app.add_option("--push", o.pushes, "T,FX,FY,FZ,DUR: force on the torso [N], world frame, from T for DUR [s]; repeatable");
   app.add_option("--contact", o.contact, "foot-ground contact: engine|penalty")->capture_default_str();
-  app.add_option("--character", o.character_file, "character file (default: the built-in biped90)");
+  app.add_option("--balance", o.balance,
+                 "balance strategy: simbicon|capture-point (default: the walk controller file's; capture-point "
+                 "alone means the built-in footstep walk on the human-feet character)");
+  app.add_option("--character", o.character_file,
+                 "character file (default: the built-in biped90; with --balance capture-point biped90_human_feet)");
   app.add_option("--controller", o.controller_file, "controller file (walk: the walk; dribble, kick: the skill; default built in)");
   app.add_option("--report", o.report, "write the JSON report to FILE, or - for standard output");
   app.add_option("--trace", o.trace, "write a CSV trace (200 Hz) to FILE");
   app.add_option("--svg", o.svg, "write a top-down SVG plot of the run to FILE");
 }
+
 
 void apply_common_options(const CommonOptions& o, Scenario* s) {
   if (!builtin_backends().contains(o.backend))
@@ -56,9 +63,11 @@ void apply_common_options(const CommonOptions& o, Scenario* s) {
   if (o.contact != "engine")
     throw DataError("--contact", o.contact, "unknown contact model (expected engine or penalty)");
   if (!o.character_file.empty()) s->character = load_character_file(o.character_file);
+  if (o.balance == "capture-point" && o.character_file.empty()) s->character = human_feet_character();
   const CharacterModel& model = s->character.bodies.empty() ? default_character() : s->character;
   if (!o.controller_file.empty() && s->skill == ScenarioSkill::kWalk)
     s->controller = load_walk_controller_file(o.controller_file, model);
+  if (s->skill == ScenarioSkill::kWalk) apply_balance_choice(o.balance, !o.character_file.empty(), s);
   s->trace_path = o.trace;
   if (!o.svg.empty()) {
     std::ofstream probe(o.svg, std::ios::app);
@@ -195,6 +204,7 @@ void apply_soccer_options(const CommonOptions& c, const SoccerOptions& o, Scenar
   }
   const CharacterModel& model = s->character.bodies.empty() ? default_character() : s->character;
   if (!o.walk_controller.empty()) s->controller = load_walk_controller_file(o.walk_controller, model);
+  apply_balance_choice(c.balance, !c.character_file.empty(), s);
   if (!c.controller_file.empty()) s->soccer = load_soccer_controller_file(c.controller_file);
 }
 

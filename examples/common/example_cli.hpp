@@ -19,6 +19,7 @@ struct CommonOptions {
   unsigned seed = 0;
   std::vector<std::string> pushes;  // "T,FX,FY,FZ,DUR"
   std::string contact = "engine";
+  std::string balance;              // "simbicon", "capture-point" or "" (the walk file's)
   std::string character_file, controller_file;
   std::string report;               // FILE or "-"
   std::string trace;

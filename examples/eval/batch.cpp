@@ -198,6 +198,7 @@ TrialRecord run_trial(const BatchPlan& plan, const BackendRegistry& backends, co
   in.seed = static_cast<std::uint32_t>(rng.next() >> 32);
   in.rng = &rng;
   in.backends = &backends;
+  in.balance = plan.balance;
   TrialResult result = plan.trial(in);
 
   TrialRecord r;

@@ -38,6 +38,7 @@ struct BatchPlan {
   std::uint64_t base_seed = 0;
   Shard shard;
   int jobs = 1;                       ///< worker processes (1: run in this process)
+  std::string balance;                ///< --balance, handed to every trial
 };
 
 /// The (backend, trial) pairs of the shard, in output order.

@@ -35,6 +35,8 @@ struct TrialInput {
   std::uint32_t seed = 0;        ///< world seed (drawn first from the trial's generator)
   TrialRng* rng = nullptr;       ///< this trial's own generator, for its parameters
   const BackendRegistry* backends = nullptr;
+  /// --balance: "" (the default walk), "simbicon" or "capture-point" (apply_balance_choice).
+  std::string balance;
 };
 
 struct TrialResult {

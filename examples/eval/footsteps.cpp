@@ -11,6 +11,8 @@
 
 #include <fmt/format.h>
 
+#include "soccerbiped_programs/balance_choice.hpp"
+
 #include "families.hpp"
 #include "soccerbiped/model/data_error.hpp"
 #include "soccerbiped/sim/scenario.hpp"
@@ -50,6 +52,7 @@ TrialResult run_trial(const FootstepRanges& g, const TrialInput& in) {
                        g.width.upper);
     s.footstep_plan.emplace_back(length, width);
   }
+  apply_balance_choice(in.balance, false, &s);
   const ScenarioReport r = run_scenario(s, *in.backends);
 
   std::vector<double> misses;  // [m], in plan order
@@ -82,6 +85,7 @@ TrialResult run_trial(const FootstepRanges& g, const TrialInput& in) {
   out.report_json = report_to_json(r);
   // fmt's "{}" prints the shortest text that reads back as the same double.
   out.replay = fmt::format("soccerbiped-walk --backend {} --duration {} --seed {}", in.backend, g.duration, in.seed);
+  if (!in.balance.empty()) out.replay += " --balance " + in.balance;
   for (const Eigen::Vector2d& f : s.footstep_plan) out.replay += fmt::format(" --footstep {},{}", f.x(), f.y());
   return out;
 }

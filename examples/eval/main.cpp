@@ -39,6 +39,7 @@ struct RunOptions {
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::uint64_t seed = 0;
   std::optional<double> duration;
+  std::string balance;
 };
 
 std::ofstream open_output(const std::string& path) {
@@ -81,6 +82,9 @@ int run_command(const RunOptions& o) {
   plan.trials = o.trials;
   plan.base_seed = o.seed;
   plan.jobs = o.jobs;
+  if (!o.balance.empty() && o.balance != "simbicon" && o.balance != "capture-point")
+    throw DataError("--balance", o.balance, "unknown balance strategy (expected simbicon or capture-point)");
+  plan.balance = o.balance;
   std::ofstream out;
   if (!o.out_path.empty()) out = open_output(o.out_path);
 
@@ -168,6 +172,9 @@ int main(int argc, char** argv) {
   run->add_option("--out", o.out_path, "write every trial's record as JSON lines to FILE");
   run->add_option("--shard", o.shard, "i/n: run only the trials with index % n == i")->capture_default_str();
   run->add_option("--duration", duration, "simulated time of each run [s] (default: the ranges file's)");
+  run->add_option("--balance", o.balance,
+                  "walk balance strategy: simbicon|capture-point (capture-point: the footstep walk on the "
+                  "human-feet character; default: each family's built-in walk)");
 
   CLI::App* merge = app.add_subcommand("merge", "combine the JSON lines of shards (or runs) into one table");
   std::vector<std::string> inputs;

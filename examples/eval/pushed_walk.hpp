@@ -21,6 +21,7 @@ struct PushedWalk {
   double push_duration = 0.2;     ///< [s]
   double force = 0.0;             ///< [N], horizontal
   double direction = 0.0;         ///< [rad] about z from +x (the walking direction)
+  std::string balance;            ///< --balance of the walk program
 };
 
 struct PushedWalkRun {

@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "soccerbiped_programs/balance_choice.hpp"
+
 #include "families.hpp"
 #include "soccerbiped/sim/scenario.hpp"
 #include "soccerbiped/sim/report_json.hpp"
@@ -58,6 +60,7 @@ TrialResult run_soccer(const std::string& family, ScenarioSkill skill, const Soc
     where = fmt::format("--goal {},{} --goal-width {}", set.goal_W.x(), set.goal_W.y(), set.goal_width);
   }
   s.blow_up_is_error = false;  // a blown-up trial is recorded as a failure; the batch goes on
+  apply_balance_choice(in.balance, false, &s);
   const ScenarioReport r = run_scenario(s, *in.backends);
   TrialResult out;
   out.params = {{"ball", {set.ball_W.x(), set.ball_W.y()}},
@@ -96,6 +99,7 @@ TrialResult run_soccer(const std::string& family, ScenarioSkill skill, const Soc
                            set.ball_v_W.isZero() ? std::string()
                                                  : fmt::format(",{},{}", set.ball_v_W.x(), set.ball_v_W.y()),
                            where);
+  if (!in.balance.empty()) out.replay += " --balance " + in.balance;
   return out;
 }
 

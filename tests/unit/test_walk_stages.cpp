@@ -58,8 +58,8 @@ struct Inputs {
   WalkCommand command;
   BalanceInputs make(const Vector3d& d_C, const Vector3d& v_C, double v_des, double v_lateral_ref,
                      Side stance = Side::kLeft) const {
-    return BalanceInputs{state, command, stance, other(stance), 0.3, false, Quaterniond::Identity(),
-                         Quaterniond::Identity(), Vector3d::Zero(), d_C, v_C, v_des, v_lateral_ref};
+    return BalanceInputs{state, command, stance, other(stance), 0.3, false, 0.15, Quaterniond::Identity(),
+                         Quaterniond::Identity(), 0.0, Vector3d::Zero(), d_C, v_C, v_des, v_lateral_ref};
   }
 };
 

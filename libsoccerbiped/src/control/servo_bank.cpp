@@ -51,10 +51,10 @@ ServoError ServoBank::error(int j, const CharacterState& state, const PoseTarget
     const bool swing_leg = model_.bodies[joint.child].foot == swing_foot || j == legs_.hip_of(swing);
     const Eigen::Quaterniond q_des_W = (swing_leg ? q_WCsw : q_WC) * pose.q[j];
     e.e_W = rotation_error(child.q_WB, q_des_W);
-    e.w_W = child.w_WB;  // the heading frame turns slowly: treat it as still
+    e.w_W = child.w_WB - pose.w_des_W[j];  // the heading frame turns slowly: treat it as still
   } else {
     e.e_W = parent.q_WB * rotation_error(state.joints[j].q_PC, pose.q[j]);
-    e.w_W = child.w_WB - parent.w_WB;
+    e.w_W = child.w_WB - parent.w_WB - pose.w_des_W[j];
   }
   return e;
 }

@@ -79,11 +79,4 @@ void SimbiconBalance::touchdown(const CharacterState& state, const Touchdown& t,
                             footstep_.width_bias_limit);
 }
 
-std::unique_ptr<BalanceStrategy> make_balance_strategy(const WalkControllerDef& def, const LegJoints& legs) {
-  switch (def.balance) {
-    case BalanceStrategyKind::kSimbicon: return std::make_unique<SimbiconBalance>(def.footstep, legs);
-  }
-  return std::make_unique<SimbiconBalance>(def.footstep, legs);
-}
-
 }  // namespace soccerbiped

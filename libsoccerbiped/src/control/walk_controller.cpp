@@ -33,7 +33,7 @@ WalkController::WalkController(const CharacterModel& model, WalkControllerDef de
       servos_(model_, def_, legs_, dt_),
       fel_(model_, def_, legs_),
       steering_(def_.steering, dt_),
-      balance_(make_balance_strategy(def_, legs_)) {
+      balance_(make_balance_strategy(def_, model_, legs_, dt_)) {
   warnings_ = servos_.warnings();
   warnings_.insert(warnings_.end(), fel_.warnings().begin(), fel_.warnings().end());
 }
@@ -79,8 +79,10 @@ BalanceInputs WalkController::balance_inputs(const CharacterState& state, const 
                        other(stance),
                        std::min(memory.gait.phase, 1.0),
                        memory.gait.step_time == 0.0,
+                       memory.gait.step_time,
                        frames.q_WC,
                        frames.q_WCsw,
+                       memory.steering.heading_reference,
                        p_WAnkle,
                        frames.q_WC.conjugate() * (state.p_WCom - p_WAnkle),
                        frames.q_WC.conjugate() * state.v_WCom,
@@ -103,6 +105,8 @@ double WalkController::track_joints(const CharacterState& state, const BalanceIn
     ++tracked;
     if (fel_.learns(j, in.stance)) fel_.apply(j, fel, memory.fel, &tau_W[j]);
   }
+  // Feed-forward after learning: FEL learns what the feedback does, not this.
+  for (int j = 0; j < static_cast<int>(model_.joints.size()); ++j) tau_W[j] += memory.pose.tau_ff_W[j];
   return tracked > 0 ? error_sq / tracked : 0.0;
 }
 
@@ -124,7 +128,8 @@ void WalkController::advance_gait(const CharacterState& state, const WalkCommand
                                   const HeadingFrames& frames, double duration, WalkMemory& memory) const {
   const double f_sw = std::max(0.0, state.foot_grf_W[index_of(other(memory.gait.stance))].z());
   // A commanded footstep or a kick waits for its touch-down.
-  const bool wait = command.footstep_C || (command.swing && command.swing->wait_for_touchdown);
+  const bool wait = command.footstep_C || (command.swing && command.swing->wait_for_touchdown) ||
+                    balance_->waits_for_touchdown();
   if (!gait_.advance(memory.gait, dt_, duration, f_sw, wait)) return;
   const GaitMemory& g = memory.gait;
   steering_.end_step(state, frames.heading, command, FinishedStep{g.steps_taken, g.step_time, g.p_WComStart, g.heading_start},

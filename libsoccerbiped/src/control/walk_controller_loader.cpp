@@ -11,6 +11,7 @@ namespace soccerbiped {
 
 extern const char* const kWalkJson;
 extern const char* const kWalk4StateJson;
+extern const char* const kWalkCapturePointJson;
 
 namespace {
 
@@ -151,7 +152,8 @@ void read_steering(const JsonNode& s, SteeringDef* st) {
 void read_balance(const JsonNode& b, WalkControllerDef* def) {
   const std::string name = b.string();
   if (name == "simbicon") def->balance = BalanceStrategyKind::kSimbicon;
-  else b.fail(fmt::format("unknown balance strategy '{}' (expected simbicon)", name));
+  else if (name == "capture-point") def->balance = BalanceStrategyKind::kCapturePoint;
+  else b.fail(fmt::format("unknown balance strategy '{}' (expected simbicon or capture-point)", name));
 }
 
 void read_footstep(const JsonNode& f, FootstepDef* fs) {
@@ -168,6 +170,54 @@ void read_footstep(const JsonNode& f, FootstepDef* fs) {
     *value = optional_number(f, key, *value);
     if (*value < 0.0 || *value > 1.0) f.at(key).fail(fmt::format("must be in [0, 1], got {}", *value));
   }
+}
+
+// [lower, upper] with lower < upper.
+void read_range(const JsonNode& n, const char* key, Eigen::Vector2d* out) {
+  if (!n.has(key)) return;
+  const JsonNode v = n.at(key);
+  v.array_size(2);
+  const double a = v.at(std::size_t{0}).number(), b = v.at(std::size_t{1}).number();
+  if (!(a < b)) v.fail(fmt::format("lower {} >= upper {}", a, b));
+  *out = {a, b};
+}
+
+void read_gain_scale(const JsonNode& n, const char* key, GainScale* out) {
+  if (!n.has(key)) return;
+  const JsonNode v = n.at(key);
+  v.array_size(2);
+  out->kp = v.at(std::size_t{0}).non_negative();
+  out->kd = v.at(std::size_t{1}).non_negative();
+}
+
+void read_capture_point(const JsonNode& n, CapturePointDef* c) {
+  n.require_object();
+  for (auto [key, value] :
+       {std::pair{"com_height", &c->com_height}, {"gravity", &c->gravity},
+        {"step_time_min", &c->step_time_min}, {"step_time_max", &c->step_time_max}, {"step_width", &c->step_width},
+        {"weight_footstep", &c->weight_footstep}, {"weight_time", &c->weight_time},
+        {"weight_offset", &c->weight_offset}, {"free_weight_footstep", &c->free_weight_footstep},
+        {"clearance", &c->clearance}, {"reach_fraction", &c->reach_fraction},
+        {"clearance_shape", &c->clearance_shape}, {"ankle_height", &c->ankle_height}})
+    if (n.has(key)) *value = n.at(key).positive();
+  for (auto [key, value] :
+       {std::pair{"max_length_change", &c->max_length_change}, {"cop_y_limit", &c->cop_y_limit},
+        {"model_rate", &c->model_rate}, {"model_limit", &c->model_limit},
+        {"torso_roll_gain", &c->torso_roll_gain}, {"torso_roll_limit", &c->torso_roll_limit},
+        {"torso_roll_rate", &c->torso_roll_rate}, {"contact_force", &c->contact_force},
+        {"touchdown_depth", &c->touchdown_depth}})
+    if (n.has(key)) *value = n.at(key).non_negative();
+  if (n.has("cop_nominal_x")) c->cop_nominal_x = n.at("cop_nominal_x").number();
+  read_range(n, "length_range", &c->length_range);
+  read_range(n, "width_range", &c->width_range);
+  read_range(n, "cop_x_range", &c->cop_x_range);
+  read_gain_scale(n, "swing_hip_gain_scale", &c->swing_hip_gain_scale);
+  read_gain_scale(n, "swing_knee_gain_scale", &c->swing_knee_gain_scale);
+  if (n.has("velocity_feedforward")) c->velocity_feedforward = n.at("velocity_feedforward").boolean();
+  if (n.has("gravity_feedforward")) c->gravity_feedforward = n.at("gravity_feedforward").boolean();
+  if (!(c->step_time_min <= c->step_time_max))
+    n.fail(fmt::format("needs step_time_min <= step_time_max, got {} / {}", c->step_time_min, c->step_time_max));
+  if (c->reach_fraction > 1.0) n.at("reach_fraction").fail("must be in (0, 1]");
 }
 
 // A number of the fel section that must pass `ok`, else `message`.
@@ -263,6 +313,7 @@ WalkControllerDef parse_document(const nlohmann::json& doc, const std::string& s
   if (root.has("steering")) read_steering(root.at("steering"), &def.steering);
   if (root.has("balance")) read_balance(root.at("balance"), &def);
   if (root.has("footstep")) read_footstep(root.at("footstep"), &def.footstep);
+  if (root.has("capture_point")) read_capture_point(root.at("capture_point"), &def.capture_point);
   if (root.has("fel")) read_fel(root.at("fel"), &def.fel);
   read_states(root, &def);
   log.reject_unread(doc, source);
@@ -292,6 +343,15 @@ const std::string& four_state_walk_controller_json() {
 
 WalkControllerDef default_walk_controller(const CharacterModel& model) {
   return parse_walk_controller(default_walk_controller_json(), "walk.json", model);
+}
+
+const std::string& capture_point_walk_controller_json() {
+  static const std::string text(kWalkCapturePointJson);
+  return text;
+}
+
+WalkControllerDef capture_point_walk_controller(const CharacterModel& model) {
+  return parse_walk_controller(capture_point_walk_controller_json(), "walk_capture_point.json", model);
 }
 
 }  // namespace soccerbiped

@@ -13,6 +13,7 @@ namespace soccerbiped {
 
 // Generated from data/characters/biped90.json at build time.
 extern const char* const kBiped90Json;
+extern const char* const kBiped90HumanFeetJson;
 
 namespace {
 
@@ -269,6 +270,16 @@ const std::string& default_character_json() {
 
 const CharacterModel& default_character() {
   static const CharacterModel model = parse_character(default_character_json(), "biped90.json");
+  return model;
+}
+
+const std::string& human_feet_character_json() {
+  static const std::string text(kBiped90HumanFeetJson);
+  return text;
+}
+
+const CharacterModel& human_feet_character() {
+  static const CharacterModel model = parse_character(human_feet_character_json(), "biped90_human_feet.json");
   return model;
 }
 

@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include "soccerbiped/control/swing_trajectory.hpp"
+
 namespace soccerbiped {
 
 /// SimbiconBalance's footstep timing: learned from every step, so the first
@@ -20,12 +22,43 @@ struct SimbiconFootstepMemory {
   double width_bias = 0.0;             ///< outward swing-hip roll, as a lateral distance [m]
 };
 
+/// CapturePointBalance's plan of the step under way.
+struct CapturePointMemory {
+  PathState swing;                     ///< the swing ankle's path now, W
+  double step_duration = 0.5;          ///< T as planned this tick [s]
+  Eigen::Vector3d landing_W = Eigen::Vector3d::Zero();  ///< where the swing ankle will land [m], W
+  double landing_yaw = 0.0;            ///< the landing foot's yaw [rad]
+  Eigen::Vector2d dcm_W = Eigen::Vector2d::Zero();      ///< ξ this tick [m]
+  Eigen::Vector2d offset_S = Eigen::Vector2d::Zero();      ///< DCM offset b at touch-down as planned now [m], S
+  Eigen::Vector2d offset_nominal_S = Eigen::Vector2d::Zero();  ///< the b it aims at [m], S
+  Eigen::Vector2d cop_offset_S = Eigen::Vector2d::Zero();  ///< the stance CoP's shift from nominal [m], S
+  double torso_roll = 0.0;             ///< [rad]
+  double free_step_length = 0.0;       ///< the free walk's last planned step [m]
+  // The step asked for, fixed in the world as the step begins (or as the request changes).
+  Eigen::Vector2d request_W = Eigen::Vector2d::Zero();  ///< the swing ankle's target [m], W
+  double request_yaw = 0.0;            ///< of the landing foot, and of the frame the request was given in [rad]
+  bool requested = false;              ///< a command's footstep (else the free walk's)
+  Eigen::Vector2d request_C = Eigen::Vector2d::Zero();  ///< the command's footstep it came from [m]
+  double following_length = 0.0;       ///< the step after it [m]
+  /// The pendulum's error on this character, as the offset of the centre of
+  /// pressure that acts from the one the ankle commands, learned per stance
+  /// side from each step's touch-down DCM against the LIP's prediction [m], S.
+  std::array<Eigen::Vector2d, 2> cop_bias_S{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+  // What the prediction of this step's touch-down DCM needs (S of this stance, relative to u₀).
+  Eigen::Vector2d step_start_dcm_S = Eigen::Vector2d::Zero();  ///< ξ − u₀ at the step's start [m]
+  Eigen::Vector2d cop_integral_S = Eigen::Vector2d::Zero();    ///< ∫ω·e^{−ωs}·(p(s) − u₀) ds [m]
+  Eigen::Vector2d u0_W = Eigen::Vector2d::Zero();              ///< this stance's nominal CoP [m], W
+  double stance_yaw = 0.0;                                     ///< [rad]
+  bool started = false;                ///< a step has been planned since the walk began
+};
+
 struct BalanceMemory {
   /// This step's requested landing point for the swing ankle [m], W (set every tick).
   std::optional<Eigen::Vector3d> footstep_target_W;
   /// The request of the step that just ended (set at touch-down).
   std::optional<Eigen::Vector3d> last_footstep_target_W;
   SimbiconFootstepMemory simbicon;
+  CapturePointMemory capture_point;
 };
 
 }  // namespace soccerbiped

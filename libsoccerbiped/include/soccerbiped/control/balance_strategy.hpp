@@ -28,8 +28,10 @@ struct BalanceInputs {
   Side swing = Side::kRight;
   double phase = 0.0;            ///< gait state phase, clamped to [0, 1]
   bool step_start = false;       ///< the first tick of a gait state
+  double step_time = 0.0;        ///< time since the gait state began [s]
   Eigen::Quaterniond q_WC;       ///< heading frame (pelvis yaw)
   Eigen::Quaterniond q_WCsw;     ///< the swing leg's frame: heading plus the turn's lead
+  double heading_reference = 0.0;  ///< the heading the walk steers to (rate-limited command) [rad]
   Eigen::Vector3d p_WStanceAnkle = Eigen::Vector3d::Zero();  ///< [m], W
   Eigen::Vector3d d_C = Eigen::Vector3d::Zero();  ///< COM − stance ankle [m], heading frame
   Eigen::Vector3d v_C = Eigen::Vector3d::Zero();  ///< COM velocity [m/s], heading frame
@@ -63,9 +65,13 @@ class BalanceStrategy {
   virtual void place_swing(const BalanceInputs& in, BalanceMemory& memory, PoseTargets* pose) const = 0;
   /// Learn from a touch-down (the stance has changed).
   virtual void touchdown(const CharacterState& state, const Touchdown& t, BalanceMemory& memory) const = 0;
+  /// Whether a step that ends on contact waits for it (to 1.5 T) even without a request.
+  virtual bool waits_for_touchdown() const { return false; }
 };
 
 /// The strategy `def.balance` names, bound to the legs of the character.
-std::unique_ptr<BalanceStrategy> make_balance_strategy(const WalkControllerDef& def, const LegJoints& legs);
+/// `dt` [s] is the control period.
+std::unique_ptr<BalanceStrategy> make_balance_strategy(const WalkControllerDef& def, const CharacterModel& model,
+                                                       const LegJoints& legs, double dt);
 
 }  // namespace soccerbiped

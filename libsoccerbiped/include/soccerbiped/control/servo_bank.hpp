@@ -22,7 +22,8 @@
 
 namespace soccerbiped {
 
-/// A servo's error: orientation error and angular velocity it damps [rad, rad/s], W.
+/// A servo's error: orientation error, and the angular velocity it damps
+/// (measured minus the target's) [rad, rad/s], W.
 struct ServoError {
   Eigen::Vector3d e_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d w_W = Eigen::Vector3d::Zero();

@@ -13,6 +13,7 @@
 #include "soccerbiped/control/curve.hpp"
 #include "soccerbiped/control/pd_servo.hpp"
 #include "soccerbiped/control/side.hpp"
+#include "soccerbiped/control/walk_command.hpp"
 
 namespace soccerbiped {
 
@@ -94,7 +95,10 @@ struct SteeringDef {
 
 /// Which balance strategy decides where and when the swing foot lands
 /// (BalanceStrategy): "simbicon", SIMBICON's linear feedback on the swing hip.
-enum class BalanceStrategyKind { kSimbicon };
+/// "capture-point": a footstep walk (CapturePointBalance): the DCM re-planned
+/// every tick with step-timing adaptation, a task-space swing foot, the stance
+/// ankle's centre of pressure and a torso-roll hip strategy.
+enum class BalanceStrategyKind { kSimbicon, kCapturePoint };
 
 /// Commanded footsteps under the simbicon strategy (WalkCommand::footstep_C). The balance-feedback swing is
 /// kept: a swing put on the request by leg IK lost balance within three steps.
@@ -111,6 +115,45 @@ struct FootstepDef {
   /// bias on one side only moves the COM sideways and the next step errs more).
   double width_gain = 0.3;
   double width_bias_limit = 0.15;  ///< [m]
+};
+
+/// The capture-point strategy's data (WalkControllerDef::capture_point). Frames:
+/// S is the stance foot's (its yaw about z); lengths forward, widths outward.
+struct CapturePointDef {
+  double com_height = 0.95;            ///< z₀ of the pendulum [m]: ω = √(g/z₀)
+  double gravity = 9.8;                ///< [m/s²]
+  // Footsteps and their timing.
+  /// The nominal step time is the gait state's duration times the speed
+  /// schedule's scale, held within these bounds [s].
+  double step_time_min = 0.45;         ///< [s]
+  double step_time_max = 0.8;          ///< [s]
+  double step_width = 0.2;             ///< nominal distance between the ankles, sideways [m]
+  Eigen::Vector2d length_range{-0.35, 0.75};  ///< step forward of the stance ankle, S [m]
+  Eigen::Vector2d width_range{0.08, 0.45};    ///< step toward the swing side, S [m]
+  /// Weights of the step-timing problem (StepTimingProblem): footstep, time, DCM offset.
+  /// A requested footstep is held hard; free walking lets the step move.
+  double weight_footstep = 100.0, weight_time = 1.0, weight_offset = 1.0;
+  double free_weight_footstep = 1.0;
+  double max_length_change = 0.15;     ///< a free walk's step grows or shrinks by at most this per step [m]
+  // The stance ankle's centre of pressure, S, about the ankle [m].
+  double cop_nominal_x = 0.05;
+  Eigen::Vector2d cop_x_range{-0.05, 0.13};
+  double cop_y_limit = 0.04;
+  /// The learned CoP bias (CapturePointMemory::cop_bias_S): rate per step [0, 1] and bound [m].
+  double model_rate = 0.3, model_limit = 0.15;
+  // The hip strategy: torso roll per metre of lateral DCM error left at touch-down [rad/m], and its limit [rad].
+  double torso_roll_gain = 40.0, torso_roll_limit = 0.5;
+  double torso_roll_rate = 4.0;        ///< [rad/s]
+  double contact_force = 20.0;         ///< the stance foot carries the weight above this force [N]
+  // The swing foot.
+  double clearance = 0.08;             ///< apex above the ground [m]
+  double clearance_shape = 0.7;        ///< height = clearance·sin(π·s^shape), s = t/T
+  double reach_fraction = 0.8;         ///< the foot is over its target at this share of T
+  double touchdown_depth = 0.03;       ///< past T it aims this far below the ground [m]
+  double ankle_height = 0.053;         ///< ankle above the ground with the sole flat [m]
+  GainScale swing_hip_gain_scale{10.0, 6.0}, swing_knee_gain_scale{2.2, 1.0};
+  bool velocity_feedforward = true;    ///< the servos damp toward the path's joint velocities
+  bool gravity_feedforward = true;     ///< the swing servos carry the leg's weight
 };
 
 struct FelDef {
@@ -157,6 +200,7 @@ struct WalkControllerDef {
   SteeringDef steering;
   BalanceStrategyKind balance = BalanceStrategyKind::kSimbicon;
   FootstepDef footstep;
+  CapturePointDef capture_point;
   FelDef fel;
 };
 

@@ -21,5 +21,9 @@ const std::string& default_walk_controller_json();
 /// The 4-state walk of SIMBICON's soccer extension (data/controllers/walk4.json): per step a timed
 /// state, then one that ends at swing-foot contact.
 const std::string& four_state_walk_controller_json();
+/// The footstep walk (data/controllers/walk_capture_point.json): the capture-point
+/// balance strategy, tuned on human_feet_character().
+WalkControllerDef capture_point_walk_controller(const CharacterModel& model);
+const std::string& capture_point_walk_controller_json();
 
 }  // namespace soccerbiped

@@ -23,4 +23,9 @@ const CharacterModel& default_character();
 /// The text of the built-in biped90.json.
 const std::string& default_character_json();
 
+/// biped90 with human-sized feet (data/characters/biped90_human_feet.json):
+/// 24 × 10 cm soles, the character the footstep walk is tuned on.
+const CharacterModel& human_feet_character();
+const std::string& human_feet_character_json();
+
 }  // namespace soccerbiped

@@ -1,0 +1,267 @@
+#include "soccerbiped/control/capture_point_balance.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "soccerbiped/control/pd_servo.hpp"
+#include "soccerbiped/model/heading.hpp"
+#include "soccerbiped/model/leg_ik.hpp"
+
+namespace soccerbiped {
+namespace {
+
+constexpr double kVelocityProbe = 0.01;  // the IK's joint velocities by a finite step along the path [s]
+
+Eigen::Matrix2d rotation2(double yaw) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  Eigen::Matrix2d R;
+  R << c, -s, s, c;
+  return R;
+}
+
+Eigen::Vector3d on_ground(const Eigen::Vector2d& p, double z) { return {p.x(), p.y(), z}; }
+
+}  // namespace
+
+struct CapturePointBalance::Request {
+  Eigen::Vector2d p_W = Eigen::Vector2d::Zero();  // the swing ankle's target [m]
+  double yaw = 0.0;                               // the landing foot's [rad]
+  bool requested = false;                         // the command's (held hard), not the free walk's
+  double following_length = 0.0;                  // the step after it, for the DCM offset wanted [m]
+};
+
+CapturePointBalance::CapturePointBalance(const CapturePointDef& def, const CharacterModel& model,
+                                         const LegJoints& legs, double dt)
+    : def_(def), legs_(legs), dt_(dt), omega_(std::sqrt(def.gravity / def.com_height)), root_(model.root) {
+  for (int side = 0; side < 2; ++side) {
+    foot_body_[side] = model.joints[legs.ankle[side]].child;
+    thigh_body_[side] = model.joints[legs.knee[side]].parent;
+  }
+  mass_.resize(model.bodies.size());
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) mass_[b] = model.bodies[b].mass;
+  total_mass_ = model.total_mass();
+  // Joints come parent-first: a body is below joint j if its chain reaches j's child.
+  below_.resize(model.joints.size());
+  for (std::size_t j = 0; j < model.joints.size(); ++j) {
+    std::vector<bool> in(model.bodies.size(), false);
+    in[model.joints[j].child] = true;
+    for (std::size_t k = j + 1; k < model.joints.size(); ++k)
+      if (in[model.joints[k].parent]) in[model.joints[k].child] = true;
+    for (std::size_t b = 0; b < in.size(); ++b)
+      if (in[b]) below_[j].push_back(static_cast<int>(b));
+  }
+}
+
+CapturePointBalance::Request CapturePointBalance::requested_step(const BalanceInputs& in, double T_nom,
+                                                                 BalanceMemory& memory) const {
+  CapturePointMemory& m = memory.capture_point;
+  const bool fresh = in.step_start || !m.started;
+  const std::optional<Eigen::Vector2d>& f = in.command.footstep_C;
+  // A request is fixed in the world when the step begins, in the frame of the
+  // heading the walk steers to (the pelvis's own yaw rocks), and again when it changes.
+  if (f && (fresh || !m.requested || *f != m.request_C)) {
+    if (fresh || !m.requested) m.request_yaw = in.heading_reference;
+    m.request_W = in.p_WStanceAnkle.head<2>() + rotation2(m.request_yaw) * *f;
+    m.request_C = *f;
+    m.requested = true;
+    m.following_length = f->x();
+  } else if (!f) {
+    // Free walking: the step the steering's desired speed asks for, grown or shrunk gently.
+    m.request_yaw = in.heading_reference;
+    const double wanted = in.v_des * T_nom;
+    if (fresh || m.requested)
+      m.free_step_length = std::clamp(wanted, m.free_step_length - def_.max_length_change,
+                                      m.free_step_length + def_.max_length_change);
+    const double outward = in.stance == Side::kLeft ? -1.0 : 1.0;  // toward the swing side
+    const Eigen::Vector2d step(m.free_step_length, outward * def_.step_width + in.v_lateral_ref * T_nom);
+    m.request_W = in.p_WStanceAnkle.head<2>() + rotation2(m.request_yaw) * step;
+    m.requested = false;
+    m.following_length = m.free_step_length;
+  }
+  return Request{m.request_W, m.request_yaw, m.requested, m.following_length};
+}
+
+double CapturePointBalance::step_duration(const BalanceInputs& in, double scheduled, double skill_scale,
+                                          BalanceMemory& memory) const {
+  CapturePointMemory& m = memory.capture_point;
+  const CharacterState& s = in.state;
+  const int st = index_of(in.stance);
+  const double yaw_st = heading_of(s.bodies[foot_body_[st]].q_WB);
+  const Eigen::Matrix2d R_S = rotation2(yaw_st);
+  const Eigen::Vector2d cop_S(def_.cop_nominal_x, 0.0);
+  const Eigen::Vector2d u0 = in.p_WStanceAnkle.head<2>() + R_S * cop_S;
+  const Eigen::Vector2d xi = s.p_WCom.head<2>() + s.v_WCom.head<2>() / omega_;
+  m.dcm_W = xi;
+  if (in.step_start) {
+    m.u0_W = u0;
+    m.stance_yaw = yaw_st;
+    m.step_start_dcm_S = R_S.transpose() * (xi - u0);
+    m.cop_integral_S.setZero();
+  }
+  // The nominal step time: the speed schedule's, as a skill scales it; a
+  // requested step is timed to be walked at the desired speed.
+  double T_nom = std::clamp(scheduled * skill_scale, def_.step_time_min, def_.step_time_max);
+  const Request req = requested_step(in, T_nom, memory);
+  if (req.requested && in.v_des > 0.1)
+    T_nom = std::clamp(std::abs(m.request_C.x()) / in.v_des, def_.step_time_min, def_.step_time_max);
+  m.started = true;
+
+  // The step-timing problem in S, relative to the pivot: the nominal CoP
+  // point plus what the character has shown the pendulum misses.
+  const Eigen::Vector2d bias_S = m.cop_bias_S[st];
+  const Eigen::Vector2d pivot = u0 + R_S * bias_S;
+  StepTimingProblem p;
+  p.a = R_S.transpose() * (xi - pivot) * std::exp(-omega_ * in.step_time);
+  p.u_nom = R_S.transpose() * (req.p_W + rotation2(req.yaw) * cop_S - pivot);
+  p.tau_nom = std::exp(omega_ * T_nom);
+  const double inward = in.stance == Side::kLeft ? 1.0 : -1.0;  // from the new foot back toward this one
+  const Eigen::Vector2d b_nom(req.following_length / (p.tau_nom - 1.0), inward * def_.step_width / (1.0 + p.tau_nom));
+  p.b_nom = b_nom;
+  const double outward = -inward;
+  const double y0 = outward * def_.width_range.x(), y1 = outward * def_.width_range.y();
+  p.u_min = Eigen::Vector2d(def_.length_range.x(), std::min(y0, y1)) - bias_S;
+  p.u_max = Eigen::Vector2d(def_.length_range.y(), std::max(y0, y1)) - bias_S;
+  p.tau_min = std::max(std::exp(omega_ * def_.step_time_min), std::exp(omega_ * (in.step_time + dt_)));
+  p.tau_max = std::max(std::exp(omega_ * def_.step_time_max), p.tau_min);
+  p.w_u = req.requested ? def_.weight_footstep : def_.free_weight_footstep;
+  p.w_tau = def_.weight_time;
+  p.w_b = def_.weight_offset;
+  const StepTimingSolution step = solve_step_timing(p);
+
+  const double T = std::log(step.tau) / omega_;
+  const Eigen::Vector2d landing_cop = pivot + R_S * step.u;
+  m.landing_yaw = req.yaw;
+  m.landing_W = on_ground(landing_cop - rotation2(req.yaw) * cop_S, def_.ankle_height);
+  m.step_duration = T;
+  memory.footstep_target_W.reset();
+  if (req.requested) memory.footstep_target_W = on_ground(req.p_W, in.p_WStanceAnkle.z());
+  plan_cop_and_roll(in, step, b_nom, T, m);
+  // For the model's learning: the CoP commanded, weighted as the DCM feels it.
+  m.cop_integral_S += omega_ * std::exp(-omega_ * in.step_time) * m.cop_offset_S * dt_;
+  return T;
+}
+
+void CapturePointBalance::plan_cop_and_roll(const BalanceInputs& in, const StepTimingSolution& step,
+                                            const Eigen::Vector2d& b_nom, double T, CapturePointMemory& m) const {
+  // What the step leaves of the DCM error at touch-down, the CoP held off its
+  // nominal point for the time left takes up: ξ(T) moves by −δ·(e^{ωΔ} − 1).
+  const double gain = std::exp(omega_ * std::max(T - in.step_time, 0.0)) - 1.0;
+  const Eigen::Vector2d error = step.b - b_nom;
+  Eigen::Vector2d delta = error / std::max(gain, 1e-3);
+  delta.x() = std::clamp(delta.x(), def_.cop_x_range.x() - def_.cop_nominal_x, def_.cop_x_range.y() - def_.cop_nominal_x);
+  delta.y() = std::clamp(delta.y(), -def_.cop_y_limit, def_.cop_y_limit);
+  m.cop_offset_S = delta;
+  m.offset_S = step.b;
+  m.offset_nominal_S = b_nom;
+  // Sideways what the sole cannot, the torso's roll (the hip strategy).
+  const double residual_y = error.y() - delta.y() * gain;
+  const double roll = std::clamp(-def_.torso_roll_gain * residual_y, -def_.torso_roll_limit, def_.torso_roll_limit);
+  const double max_change = def_.torso_roll_rate * dt_;
+  m.torso_roll += std::clamp(roll - m.torso_roll, -max_change, max_change);
+}
+
+void CapturePointBalance::place_swing(const BalanceInputs& in, BalanceMemory& memory, PoseTargets* pose) const {
+  CapturePointMemory& m = memory.capture_point;
+  track_swing_path(in, m);
+  swing_leg_targets(in, m, pose);
+  stance_ankle_torque(in, m, pose);
+  pose->q_root_C = Eigen::Quaterniond(Eigen::AngleAxisd(m.torso_roll, Eigen::Vector3d::UnitX())) * pose->q_root_C;
+}
+
+void CapturePointBalance::track_swing_path(const BalanceInputs& in, CapturePointMemory& m) const {
+  const CharacterState& s = in.state;
+  const int sw = index_of(in.swing);
+  if (in.step_start) {
+    m.swing.p = s.joints[legs_.ankle[sw]].anchor_W;
+    m.swing.v = s.bodies[foot_body_[sw]].v_WB;
+    m.swing.a.setZero();
+  }
+  const double T = m.step_duration;
+  const double reach = def_.reach_fraction * T - in.step_time;
+  PathState next = min_jerk_step(m.swing, m.landing_W, Eigen::Vector3d::Zero(), reach, dt_);
+  // Height: up and over on the step's clock, then a little below the ground so it lands.
+  const double progress = (in.step_time + dt_) / T;
+  if (progress < 1.0) {
+    next.p.z() = def_.ankle_height + swing_height(progress, def_.clearance, def_.clearance_shape);
+    next.v.z() = swing_height_rate(progress, def_.clearance, def_.clearance_shape) / T;
+  } else {
+    next.p.z() = def_.ankle_height - def_.touchdown_depth;
+    next.v.z() = 0.0;
+  }
+  next.a.z() = 0.0;
+  m.swing = next;
+}
+
+void CapturePointBalance::swing_leg_targets(const BalanceInputs& in, const CapturePointMemory& m,
+                                            PoseTargets* pose) const {
+  const CharacterState& s = in.state;
+  const int sw = index_of(in.swing);
+  const int hip = legs_.hip[sw], knee = legs_.knee[sw], ankle = legs_.ankle[sw];
+  const Eigen::Vector3d& p_WHip = s.joints[hip].anchor_W;
+  const Eigen::Quaterniond q_WF = in.q_WCsw;  // the IK's frame: +y is the knee axis
+  const Eigen::Vector3d p_HA_F = q_WF.conjugate() * (m.swing.p - p_WHip);
+  const LegIkSolution ik = solve_leg_ik(legs_.geometry[sw], p_HA_F);
+  pose->q[hip] = ik.q_FT;
+  pose->character_frame[hip] = true;
+  pose->q[knee] = Eigen::Quaterniond(Eigen::AngleAxisd(ik.knee, Eigen::Vector3d::UnitY()));
+  pose->character_frame[knee] = false;
+  pose->q[ankle] = heading_rotation(m.landing_yaw - heading_of(q_WF));  // sole flat, turned to land
+  pose->character_frame[ankle] = true;
+  pose->gain_scale[hip] = def_.swing_hip_gain_scale;
+  pose->gain_scale[knee] = def_.swing_knee_gain_scale;
+  if (def_.velocity_feedforward) {
+    // The joint velocities that move the ankle along the path (the hip moves with the pelvis).
+    const BodyState& pelvis = s.bodies[root_];
+    const Eigen::Vector3d v_WHip = pelvis.v_WB + pelvis.w_WB.cross(p_WHip - pelvis.p_WB);
+    const Eigen::Vector3d dp_F = q_WF.conjugate() * (m.swing.v - v_WHip) * kVelocityProbe;
+    const LegIkSolution ahead = solve_leg_ik(legs_.geometry[sw], p_HA_F + dp_F);
+    pose->w_des_W[hip] = q_WF * (rotation_error(ik.q_FT, ahead.q_FT) / kVelocityProbe);
+    const double knee_rate = (ahead.knee - ik.knee) / kVelocityProbe;
+    pose->w_des_W[knee] = s.bodies[thigh_body_[sw]].q_WB * (knee_rate * Eigen::Vector3d::UnitY());
+  }
+  if (def_.gravity_feedforward)
+    for (int j : {hip, knee, ankle}) pose->tau_ff_W[j] += gravity_torque(s, j);
+}
+
+void CapturePointBalance::stance_ankle_torque(const BalanceInputs& in, const CapturePointMemory& m,
+                                              PoseTargets* pose) const {
+  const CharacterState& s = in.state;
+  const int st = index_of(in.stance);
+  const int ankle = legs_.ankle[st];
+  const double yaw_st = heading_of(s.bodies[foot_body_[st]].q_WB);
+  // The sole flat where it is; the centre of pressure set by the ankle's torque.
+  pose->q[ankle] = heading_rotation(yaw_st - heading_of(in.q_WC));
+  pose->character_frame[ankle] = true;
+  // The weight it carries, not the measured force: that one spikes at every
+  // contact event, and a torque that followed it would rock the foot off.
+  const double f_z = s.foot_grf_W[st].z() > def_.contact_force ? total_mass_ * def_.gravity : 0.0;
+  const Eigen::Vector2d r_W = rotation2(yaw_st) * (Eigen::Vector2d(def_.cop_nominal_x, 0.0) + m.cop_offset_S);
+  // On the foot: −r × F for a vertical ground force F at r from the ankle.
+  pose->tau_ff_W[ankle] += Eigen::Vector3d(-r_W.y() * f_z, r_W.x() * f_z, 0.0);
+}
+
+Eigen::Vector3d CapturePointBalance::gravity_torque(const CharacterState& state, int joint) const {
+  const Eigen::Vector3d g_W(0.0, 0.0, -def_.gravity);
+  const Eigen::Vector3d& p_WJ = state.joints[joint].anchor_W;
+  Eigen::Vector3d tau = Eigen::Vector3d::Zero();
+  for (int b : below_[joint]) tau -= (state.bodies[b].p_WB - p_WJ).cross(mass_[b] * g_W);
+  return tau;
+}
+
+void CapturePointBalance::touchdown(const CharacterState& state, const Touchdown& t, BalanceMemory& memory) const {
+  // The LIP's prediction of this touch-down from the step's start and the CoP
+  // commanded, against the DCM measured: the error is what a CoP c off the
+  // commanded one would have made, −c·(e^{ωT} − 1).
+  CapturePointMemory& m = memory.capture_point;
+  if (!m.started || !(t.step_time > 0.05)) return;
+  const double grow = std::exp(omega_ * t.step_time);
+  const Eigen::Vector2d xi = state.p_WCom.head<2>() + state.v_WCom.head<2>() / omega_;
+  const Eigen::Vector2d measured = rotation2(m.stance_yaw).transpose() * (xi - m.u0_W);
+  const Eigen::Vector2d predicted = grow * (m.step_start_dcm_S - m.cop_integral_S);
+  const Eigen::Vector2d observed_bias = -(measured - predicted) / (grow - 1.0);
+  Eigen::Vector2d& bias = m.cop_bias_S[index_of(t.old_stance)];
+  bias += def_.model_rate * (observed_bias - bias);
+  bias = bias.cwiseMax(-def_.model_limit).cwiseMin(def_.model_limit);
+}
+
+}  // namespace soccerbiped
