@@ -92,6 +92,11 @@ double CapturePointBalance::step_duration(const BalanceInputs& in, double schedu
   const Eigen::Vector2d u0 = in.p_WStanceAnkle.head<2>() + R_S * cop_S;
   const Eigen::Vector2d xi = s.p_WCom.head<2>() + s.v_WCom.head<2>() / omega_;
   m.dcm_W = xi;
+  if (!m.started) {
+    m.impact_gain = def_.impact_gain;
+    m.impact_lateral = def_.impact_lateral;
+  }
+  if (m.impact_pending && in.step_time >= def_.impact_window) learn_impact(xi, u0, R_S, in.step_time, m);
   if (in.step_start) {
     m.u0_W = u0;
     m.stance_yaw = yaw_st;
@@ -102,8 +107,10 @@ double CapturePointBalance::step_duration(const BalanceInputs& in, double schedu
   // requested step is timed to be walked at the desired speed.
   double T_nom = std::clamp(scheduled * skill_scale, def_.step_time_min, def_.step_time_max);
   const Request req = requested_step(in, T_nom, memory);
-  if (req.requested && in.v_des > 0.1)
-    T_nom = std::clamp(std::abs(m.request_C.x()) / in.v_des, def_.step_time_min, def_.step_time_max);
+  if (in.step_start) m.step_start_speed = (R_S.transpose() * s.v_WCom.head<2>()).x();
+  if (req.requested)
+    T_nom = std::clamp(std::abs(m.request_C.x()) / std::max(0.1, std::min(in.v_des, def_.plan_speed)),
+                       def_.step_time_min, def_.step_time_max);
   m.started = true;
 
   // The step-timing problem in S, relative to the pivot: the nominal CoP
@@ -115,7 +122,13 @@ double CapturePointBalance::step_duration(const BalanceInputs& in, double schedu
   p.u_nom = R_S.transpose() * (req.p_W + rotation2(req.yaw) * cop_S - pivot);
   p.tau_nom = std::exp(omega_ * T_nom);
   const double inward = in.stance == Side::kLeft ? 1.0 : -1.0;  // from the new foot back toward this one
-  const Eigen::Vector2d b_nom(req.following_length / (p.tau_nom - 1.0), inward * def_.step_width / (1.0 + p.tau_nom));
+  // The offset wanted after the touch-down, and so before it: plus what the touch-down takes.
+  const Eigen::Vector2d b_after(req.following_length / (p.tau_nom - 1.0), inward * def_.step_width / (1.0 + p.tau_nom));
+  const double length = (R_S.transpose() * (req.p_W - in.p_WStanceAnkle.head<2>())).x();
+  const Eigen::Vector2d b_nom =
+      req.requested ? Eigen::Vector2d(b_after + Eigen::Vector2d(m.impact_gain * std::max(0.0, length - def_.impact_length),
+                                                                -inward * m.impact_lateral))
+                    : b_after;
   p.b_nom = b_nom;
   const double outward = -inward;
   const double y0 = outward * def_.width_range.x(), y1 = outward * def_.width_range.y();
@@ -248,12 +261,31 @@ Eigen::Vector3d CapturePointBalance::gravity_torque(const CharacterState& state,
   return tau;
 }
 
+void CapturePointBalance::learn_impact(const Eigen::Vector2d& xi, const Eigen::Vector2d& u0, const Eigen::Matrix2d& R_S,
+                                       double t, CapturePointMemory& m) const {
+  // The offset now, less what the pendulum alone has grown it by since the touch-down.
+  const Eigen::Vector2d measured = R_S.transpose() * (xi - u0) / std::exp(omega_ * t);
+  const Eigen::Vector2d loss = m.impact_plan_S - measured;
+  const double excess = m.impact_length - def_.impact_length;
+  if (excess > 0.05) m.impact_gain += def_.impact_rate * (loss.x() / excess - m.impact_gain);
+  m.impact_lateral += def_.impact_rate * (-m.impact_inward * loss.y() - m.impact_lateral);
+  m.impact_gain = std::clamp(m.impact_gain, 0.0, 1.0);
+  m.impact_lateral = std::clamp(m.impact_lateral, -0.05, 0.05);
+  m.impact_pending = false;
+}
+
 void CapturePointBalance::touchdown(const CharacterState& state, const Touchdown& t, BalanceMemory& memory) const {
   // The LIP's prediction of this touch-down from the step's start and the CoP
   // commanded, against the DCM measured: the error is what a CoP c off the
   // commanded one would have made, −c·(e^{ωT} − 1).
   CapturePointMemory& m = memory.capture_point;
   if (!m.started || !(t.step_time > 0.05)) return;
+  // The touch-down itself is learned from a moment later (learn_impact).
+  const Eigen::Matrix2d R_old = rotation2(m.stance_yaw);
+  m.impact_pending = true;
+  m.impact_plan_S = m.offset_S;
+  m.impact_length = (R_old.transpose() * (t.p_WLanded - t.p_WOldStance).head<2>()).x();
+  m.impact_inward = t.old_stance == Side::kLeft ? 1.0 : -1.0;
   const double grow = std::exp(omega_ * t.step_time);
   const Eigen::Vector2d xi = state.p_WCom.head<2>() + state.v_WCom.head<2>() / omega_;
   const Eigen::Vector2d measured = rotation2(m.stance_yaw).transpose() * (xi - m.u0_W);

@@ -197,12 +197,16 @@ void read_capture_point(const JsonNode& n, CapturePointDef* c) {
         {"step_time_min", &c->step_time_min}, {"step_time_max", &c->step_time_max}, {"step_width", &c->step_width},
         {"weight_footstep", &c->weight_footstep}, {"weight_time", &c->weight_time},
         {"weight_offset", &c->weight_offset}, {"free_weight_footstep", &c->free_weight_footstep},
-        {"clearance", &c->clearance}, {"reach_fraction", &c->reach_fraction},
+        {"clearance", &c->clearance}, {"plan_speed", &c->plan_speed},
+        {"plan_deceleration", &c->plan_deceleration}, {"reach_fraction", &c->reach_fraction},
         {"clearance_shape", &c->clearance_shape}, {"ankle_height", &c->ankle_height}})
     if (n.has(key)) *value = n.at(key).positive();
   for (auto [key, value] :
        {std::pair{"max_length_change", &c->max_length_change}, {"cop_y_limit", &c->cop_y_limit},
         {"model_rate", &c->model_rate}, {"model_limit", &c->model_limit},
+        {"impact_gain", &c->impact_gain}, {"impact_length", &c->impact_length},
+        {"impact_lateral", &c->impact_lateral}, {"impact_window", &c->impact_window},
+        {"impact_rate", &c->impact_rate},
         {"torso_roll_gain", &c->torso_roll_gain}, {"torso_roll_limit", &c->torso_roll_limit},
         {"torso_roll_rate", &c->torso_roll_rate}, {"contact_force", &c->contact_force},
         {"touchdown_depth", &c->touchdown_depth}})

@@ -1,5 +1,7 @@
 #include "soccerbiped/sim/command_schedule.hpp"
 
+#include <algorithm>
+
 namespace soccerbiped {
 namespace {
 
@@ -17,8 +19,11 @@ double latest(const std::vector<Event>& events, double t, double initial, Value 
 
 }  // namespace
 
-CommandSchedule::CommandSchedule(const Scenario& scenario, double default_speed)
-    : scenario_(&scenario), initial_(scenario.command) {
+// The walk slows to the plan's entry speed over this long before the plan begins [s].
+constexpr double kPlanEntryRamp = 2.0;
+
+CommandSchedule::CommandSchedule(const Scenario& scenario, double default_speed, std::optional<double> plan_speed)
+    : scenario_(&scenario), initial_(scenario.command), plan_speed_(plan_speed) {
   initial_.speed = scenario.speed ? *scenario.speed : default_speed;
 }
 
@@ -39,6 +44,12 @@ WalkCommand CommandSchedule::command(double t, const GaitStatus& gait, ScheduleS
   if (!state.plan_start_steps && !s.footstep_plan.empty() && t >= s.footstep_plan_start && gait.phase < 0.05 &&
       gait.steps_taken > 0)
     state.plan_start_steps = gait.steps_taken;
+  const bool plan_ahead = plan_speed_ && !s.footstep_plan.empty() &&
+                          (!state.plan_start_steps || plan_index(gait, state));
+  if (plan_ahead && c.speed > *plan_speed_) {
+    const double u = std::clamp((t - (s.footstep_plan_start - kPlanEntryRamp)) / kPlanEntryRamp, 0.0, 1.0);
+    c.speed += u * (*plan_speed_ - c.speed);
+  }
   if (state.plan_start_steps) {
     c.footstep_C.reset();
     if (const std::optional<int> i = plan_index(gait, state)) {

@@ -82,7 +82,9 @@ void ScenarioRun::build_walker(const BackendRegistry& backends) {
   CharacterPose pose = model_.default_pose;
   pose.v_W = sc_.initial_velocity_W;
   character_ = world_->add_character(model_, pose);
-  schedule_.emplace(sc_, def.steering.default_speed);
+  std::optional<double> plan_speed;
+  if (def.balance == BalanceStrategyKind::kCapturePoint) plan_speed = def.capture_point.plan_speed;
+  schedule_.emplace(sc_, def.steering.default_speed, plan_speed);
   controller_ = std::make_unique<WalkController>(model_, std::move(def), sc_.dt);
   walk_ = controller_->initial_memory();
   warnings_ = controller_->warnings();

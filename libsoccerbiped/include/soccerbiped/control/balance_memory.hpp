@@ -49,6 +49,16 @@ struct CapturePointMemory {
   Eigen::Vector2d cop_integral_S = Eigen::Vector2d::Zero();    ///< ∫ω·e^{−ωs}·(p(s) − u₀) ds [m]
   Eigen::Vector2d u0_W = Eigen::Vector2d::Zero();              ///< this stance's nominal CoP [m], W
   double stance_yaw = 0.0;                                     ///< [rad]
+  double step_start_speed = 0.0;                               ///< forward COM speed as the step began [m/s]
+  // The touch-down's loss of DCM (the leg's collision with the ground), learned
+  // from each touch-down: along the step impact_gain·(L − L₀)₊, and sideways
+  // impact_lateral toward the old stance foot [m].
+  double impact_gain = 0.0;
+  double impact_lateral = 0.0;
+  bool impact_pending = false;                                 ///< a touch-down to learn from
+  Eigen::Vector2d impact_plan_S = Eigen::Vector2d::Zero();      ///< the offset planned for it [m], S
+  double impact_length = 0.0;                                  ///< its step length [m]
+  double impact_inward = 0.0;                                  ///< ±1: toward the old stance foot
   bool started = false;                ///< a step has been planned since the walk began
 };
 

@@ -48,6 +48,8 @@ class CapturePointBalance final : public BalanceStrategy {
   void plan_cop_and_roll(const BalanceInputs& in, const StepTimingSolution& step, const Eigen::Vector2d& b_nom,
                          double T, CapturePointMemory& m) const;
   void track_swing_path(const BalanceInputs& in, CapturePointMemory& m) const;
+  void learn_impact(const Eigen::Vector2d& xi, const Eigen::Vector2d& u0, const Eigen::Matrix2d& R_S, double t,
+                    CapturePointMemory& m) const;
   void swing_leg_targets(const BalanceInputs& in, const CapturePointMemory& m, PoseTargets* pose) const;
   void stance_ankle_torque(const BalanceInputs& in, const CapturePointMemory& m, PoseTargets* pose) const;
   /// −Σ (p_b − p_j) × m_b·g over the bodies below joint j [N·m], W.

@@ -135,12 +135,20 @@ struct CapturePointDef {
   double weight_footstep = 100.0, weight_time = 1.0, weight_offset = 1.0;
   double free_weight_footstep = 1.0;
   double max_length_change = 0.15;     ///< a free walk's step grows or shrinks by at most this per step [m]
+  /// A requested step is timed to be walked at the desired speed, at most this [m/s].
+  double plan_speed = 0.7;
+  double plan_deceleration = 0.1;      ///< per step, from the speed the walker has toward plan_speed [m/s]
   // The stance ankle's centre of pressure, S, about the ankle [m].
   double cop_nominal_x = 0.05;
   Eigen::Vector2d cop_x_range{-0.05, 0.13};
   double cop_y_limit = 0.04;
   /// The learned CoP bias (CapturePointMemory::cop_bias_S): rate per step [0, 1] and bound [m].
   double model_rate = 0.3, model_limit = 0.15;
+  /// The touch-down's DCM loss (CapturePointMemory::impact_gain, impact_lateral):
+  /// its starting values, the step length L₀ below which it is nil [m], how long
+  /// after touch-down it is measured [s], and the learning rate per step.
+  double impact_gain = 0.2, impact_length = 0.27, impact_lateral = 0.009;
+  double impact_window = 0.04, impact_rate = 0.2;
   // The hip strategy: torso roll per metre of lateral DCM error left at touch-down [rad/m], and its limit [rad].
   double torso_roll_gain = 40.0, torso_roll_limit = 0.5;
   double torso_roll_rate = 4.0;        ///< [rad/s]

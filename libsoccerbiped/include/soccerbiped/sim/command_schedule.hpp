@@ -3,7 +3,9 @@
 /// The walk command a scenario gives at time t: its initial command, the
 /// heading, speed and sideways events up to t (taken in list order), and its
 /// footstep plan, which begins at the first step that starts after
-/// footstep_plan_start and hands one request to each step.
+/// footstep_plan_start and hands one request to each step. With an entry speed
+/// (a footstep walk's plan speed) the walk slows to it over the 2 s before the
+/// plan and holds it through the plan: a walker that enters a plan fast falls.
 
 #include <optional>
 
@@ -20,8 +22,8 @@ struct ScheduleState {
 
 class CommandSchedule {
  public:
-  /// `default_speed` [m/s] applies unless the scenario sets one.
-  CommandSchedule(const Scenario& scenario, double default_speed);
+  /// `default_speed` [m/s] applies unless the scenario sets one; `plan_speed` [m/s], if any, is the entry speed.
+  CommandSchedule(const Scenario& scenario, double default_speed, std::optional<double> plan_speed = std::nullopt);
 
   /// The command for time t [s] and the walk's status. `state` records when
   /// the plan began (the only thing that depends on the past).
@@ -32,6 +34,7 @@ class CommandSchedule {
  private:
   const Scenario* scenario_;
   WalkCommand initial_;
+  std::optional<double> plan_speed_;
 };
 
 }  // namespace soccerbiped
