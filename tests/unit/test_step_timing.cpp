@@ -49,11 +49,11 @@ TEST_CASE("step timing: unconstrained, the footstep, the time and the offset sha
   p.b_nom = Vector2d(0.4 / (p.tau_nom - 1.0), 0.2 / (1.0 + p.tau_nom));
   const StepTimingSolution s = solve_step_timing(p);
   // At the optimum the gradient vanishes: α_u(u − u_n) = α_b(b − b_n) and α_τ(τ − τ_n) = −α_b a·(b − b_n).
-  CHECK((p.w_u * (s.u - p.u_nom) - p.w_b * (s.b - p.b_nom)).norm() < 1e-9);
+  CHECK((p.w_u.cwiseProduct(s.u - p.u_nom) - p.w_b * (s.b - p.b_nom)).norm() < 1e-9);
   CHECK(p.w_tau * (s.tau - p.tau_nom) + p.w_b * p.a.dot(s.b - p.b_nom) == Approx(0.0).margin(1e-9));
   CHECK((s.b - (p.a * s.tau - s.u)).norm() < 1e-12);
   // A heavy footstep weight keeps the foot where it was asked.
-  p.w_u = 1e4;
+  p.w_u = Vector2d::Constant(1e4);
   CHECK((solve_step_timing(p).u - p.u_nom).norm() < 1e-3);
 }
 
@@ -70,7 +70,7 @@ TEST_CASE("step timing: with bounds active the exact solution matches brute forc
     p.u_max = Vector2d(0.7, -0.08);
     p.tau_min = std::exp(3.2 * 0.45);
     p.tau_max = std::exp(3.2 * 0.8);
-    p.w_u = std::pow(10.0, 2.0 * U(rng));
+    p.w_u = Vector2d(std::pow(10.0, 2.0 * U(rng)), std::pow(10.0, 2.0 * U(rng)));
     p.w_tau = std::pow(10.0, U(rng));
     p.w_b = std::pow(10.0, U(rng));
     const StepTimingSolution s = solve_step_timing(p);

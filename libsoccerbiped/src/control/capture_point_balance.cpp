@@ -57,14 +57,24 @@ CapturePointBalance::Request CapturePointBalance::requested_step(const BalanceIn
   CapturePointMemory& m = memory.capture_point;
   const bool fresh = in.step_start || !m.started;
   const std::optional<Eigen::Vector2d>& f = in.command.footstep_C;
-  // A request is fixed in the world when the step begins, in the frame of the
-  // heading the walk steers to (the pelvis's own yaw rocks), and again when it changes.
-  if (f && (fresh || !m.requested || *f != m.request_C)) {
+  if (const std::optional<FootstepTarget>& w = in.command.footstep_W) {
+    // A request in the world, as it stands this tick.
+    m.request_W = w->p_W;
+    m.request_yaw = w->yaw;
+    m.request_C = rotation2(w->yaw).transpose() * (w->p_W - in.p_WStanceAnkle.head<2>());
+    m.requested = true;
+    m.following_length = m.request_C.x();
+    m.free_step_length = m.request_C.x();  // a free walk after the plan grows from here
+  } else if (f && (fresh || !m.requested || *f != m.request_C)) {
+    // A request relative to the stance ankle is fixed in the world when the
+    // step begins, in the frame of the heading the walk steers to (the
+    // pelvis's own yaw rocks), and again when it changes.
     if (fresh || !m.requested) m.request_yaw = in.heading_reference;
     m.request_W = in.p_WStanceAnkle.head<2>() + rotation2(m.request_yaw) * *f;
     m.request_C = *f;
     m.requested = true;
     m.following_length = f->x();
+    m.free_step_length = f->x();
   } else if (!f) {
     // Free walking: the step the steering's desired speed asks for, grown or shrunk gently.
     m.request_yaw = in.heading_reference;
@@ -111,6 +121,8 @@ double CapturePointBalance::step_duration(const BalanceInputs& in, double schedu
   if (req.requested)
     T_nom = std::clamp(std::abs(m.request_C.x()) / std::max(0.1, std::min(in.v_des, def_.plan_speed)),
                        def_.step_time_min, def_.step_time_max);
+  if (in.command.footstep_W && in.command.footstep_W->duration)
+    T_nom = std::clamp(*in.command.footstep_W->duration, def_.step_time_min, def_.step_time_max);
   m.started = true;
 
   // The step-timing problem in S, relative to the pivot: the nominal CoP
@@ -136,7 +148,8 @@ double CapturePointBalance::step_duration(const BalanceInputs& in, double schedu
   p.u_max = Eigen::Vector2d(def_.length_range.y(), std::max(y0, y1)) - bias_S;
   p.tau_min = std::max(std::exp(omega_ * def_.step_time_min), std::exp(omega_ * (in.step_time + dt_)));
   p.tau_max = std::max(std::exp(omega_ * def_.step_time_max), p.tau_min);
-  p.w_u = req.requested ? def_.weight_footstep : def_.free_weight_footstep;
+  p.w_u = req.requested ? Eigen::Vector2d(def_.weight_footstep, def_.weight_footstep_lateral)
+                        : Eigen::Vector2d::Constant(def_.free_weight_footstep);
   p.w_tau = def_.weight_time;
   p.w_b = def_.weight_offset;
   const StepTimingSolution step = solve_step_timing(p);
@@ -267,11 +280,16 @@ void CapturePointBalance::learn_impact(const Eigen::Vector2d& xi, const Eigen::V
   const Eigen::Vector2d measured = R_S.transpose() * (xi - u0) / std::exp(omega_ * t);
   const Eigen::Vector2d loss = m.impact_plan_S - measured;
   const double excess = m.impact_length - def_.impact_length;
+  const double modelled = m.impact_gain * std::max(0.0, excess);
+  const double lateral = -m.impact_inward * loss.y();
+  m.impact_pending = false;
+  // A disturbed step (a push, a scuff) says nothing about the touch-down.
+  if (std::abs(loss.x() - modelled) > def_.model_outlier || std::abs(lateral - m.impact_lateral) > def_.model_outlier)
+    return;
   if (excess > 0.05) m.impact_gain += def_.impact_rate * (loss.x() / excess - m.impact_gain);
-  m.impact_lateral += def_.impact_rate * (-m.impact_inward * loss.y() - m.impact_lateral);
+  m.impact_lateral += def_.impact_rate * (lateral - m.impact_lateral);
   m.impact_gain = std::clamp(m.impact_gain, 0.0, 1.0);
   m.impact_lateral = std::clamp(m.impact_lateral, -0.05, 0.05);
-  m.impact_pending = false;
 }
 
 void CapturePointBalance::touchdown(const CharacterState& state, const Touchdown& t, BalanceMemory& memory) const {
@@ -292,6 +310,7 @@ void CapturePointBalance::touchdown(const CharacterState& state, const Touchdown
   const Eigen::Vector2d predicted = grow * (m.step_start_dcm_S - m.cop_integral_S);
   const Eigen::Vector2d observed_bias = -(measured - predicted) / (grow - 1.0);
   Eigen::Vector2d& bias = m.cop_bias_S[index_of(t.old_stance)];
+  if ((observed_bias - bias).cwiseAbs().maxCoeff() > def_.model_outlier) return;  // a disturbed step
   bias += def_.model_rate * (observed_bias - bias);
   bias = bias.cwiseMax(-def_.model_limit).cwiseMin(def_.model_limit);
 }

@@ -7,19 +7,18 @@ namespace soccerbiped {
 
 double step_timing_cost(const StepTimingProblem& p, const Eigen::Vector2d& u, double tau) {
   const Eigen::Vector2d b = p.a * tau - u;
-  return p.w_u * (u - p.u_nom).squaredNorm() + p.w_tau * (tau - p.tau_nom) * (tau - p.tau_nom) +
+  return p.w_u.dot((u - p.u_nom).cwiseAbs2()) + p.w_tau * (tau - p.tau_nom) * (tau - p.tau_nom) +
          p.w_b * (b - p.b_nom).squaredNorm();
 }
 
 StepTimingSolution solve_step_timing(const StepTimingProblem& p) {
   // Normal equations H·z = h of z = (u_x, u_y, τ).
-  const double wub = p.w_u + p.w_b;
   Eigen::Matrix3d H;
-  H << wub, 0.0, -p.w_b * p.a.x(),  //
-      0.0, wub, -p.w_b * p.a.y(),   //
+  H << p.w_u.x() + p.w_b, 0.0, -p.w_b * p.a.x(),  //
+      0.0, p.w_u.y() + p.w_b, -p.w_b * p.a.y(),   //
       -p.w_b * p.a.x(), -p.w_b * p.a.y(), p.w_tau + p.w_b * p.a.squaredNorm();
   Eigen::Vector3d h;
-  h << p.w_u * p.u_nom - p.w_b * p.b_nom, p.w_tau * p.tau_nom + p.w_b * p.a.dot(p.b_nom);
+  h << p.w_u.cwiseProduct(p.u_nom) - p.w_b * p.b_nom, p.w_tau * p.tau_nom + p.w_b * p.a.dot(p.b_nom);
   const Eigen::Vector3d lower(p.u_min.x(), p.u_min.y(), p.tau_min);
   const Eigen::Vector3d upper(p.u_max.x(), p.u_max.y(), p.tau_max);
 

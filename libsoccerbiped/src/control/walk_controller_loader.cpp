@@ -196,7 +196,8 @@ void read_capture_point(const JsonNode& n, CapturePointDef* c) {
        {std::pair{"com_height", &c->com_height}, {"gravity", &c->gravity},
         {"step_time_min", &c->step_time_min}, {"step_time_max", &c->step_time_max}, {"step_width", &c->step_width},
         {"weight_footstep", &c->weight_footstep}, {"weight_time", &c->weight_time},
-        {"weight_offset", &c->weight_offset}, {"free_weight_footstep", &c->free_weight_footstep},
+        {"weight_offset", &c->weight_offset}, {"weight_footstep_lateral", &c->weight_footstep_lateral},
+        {"model_outlier", &c->model_outlier}, {"free_weight_footstep", &c->free_weight_footstep},
         {"clearance", &c->clearance}, {"plan_speed", &c->plan_speed},
         {"plan_deceleration", &c->plan_deceleration}, {"reach_fraction", &c->reach_fraction},
         {"clearance_shape", &c->clearance_shape}, {"ankle_height", &c->ankle_height}})

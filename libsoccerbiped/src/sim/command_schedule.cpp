@@ -34,6 +34,19 @@ std::optional<int> CommandSchedule::plan_index(const GaitStatus& gait, const Sch
   return i;
 }
 
+void CommandSchedule::place_in_world(int i, const GaitStatus& gait, const ScheduleState& state, WalkCommand* c) const {
+  const Scenario& s = *scenario_;
+  double before = state.plan_heading;  // the stance foot's frame: the plan's heading after the steps taken
+  for (int k = 0; k < i && k < static_cast<int>(s.footstep_turns.size()); ++k) before += s.footstep_turns[k];
+  const double turn = i < static_cast<int>(s.footstep_turns.size()) ? s.footstep_turns[i] : 0.0;
+  const double mid = before + 0.5 * turn;
+  const Eigen::Vector2d& step = *c->footstep_C;
+  const Eigen::Vector2d offset(std::cos(mid) * step.x() - std::sin(mid) * step.y(),
+                               std::sin(mid) * step.x() + std::cos(mid) * step.y());
+  c->footstep_W = FootstepTarget{gait.last_footstep_W.head<2>() + offset, before + turn, std::nullopt};
+  if (!s.footstep_turns.empty()) c->heading = before + turn;
+}
+
 WalkCommand CommandSchedule::command(double t, const GaitStatus& gait, ScheduleState& state) const {
   const Scenario& s = *scenario_;
   WalkCommand c = initial_;
@@ -42,8 +55,10 @@ WalkCommand CommandSchedule::command(double t, const GaitStatus& gait, ScheduleS
   c.lateral_speed = latest(s.lateral_speeds, t, c.lateral_speed, [](const LateralEvent& e) { return e.lateral_speed; });
   // The plan begins at the start of a step (not the first).
   if (!state.plan_start_steps && !s.footstep_plan.empty() && t >= s.footstep_plan_start && gait.phase < 0.05 &&
-      gait.steps_taken > 0)
+      gait.steps_taken > 0) {
     state.plan_start_steps = gait.steps_taken;
+    state.plan_heading = gait.heading_reference;
+  }
   const bool plan_ahead = plan_speed_ && !s.footstep_plan.empty() &&
                           (!state.plan_start_steps || plan_index(gait, state));
   if (plan_ahead && c.speed > *plan_speed_) {
@@ -57,6 +72,7 @@ WalkCommand CommandSchedule::command(double t, const GaitStatus& gait, ScheduleS
       const Eigen::Vector2d& f = s.footstep_plan[*i];
       const double outward = gait.stance == Side::kLeft ? -1.0 : 1.0;
       c.footstep_C = Eigen::Vector2d(f.x(), outward * f.y());
+      place_in_world(*i, gait, state, &c);
     }
   }
   return c;

@@ -9,7 +9,7 @@
 /// b = ξ(T) − u. In coordinates relative to u₀, with a = (ξ(t) − u₀)·e^{−ωt}:
 ///   b = a·τ − u  (linear in u, τ, b).
 /// The problem is
-///   min  α_u‖u − u_nom‖² + α_τ(τ − τ_nom)² + α_b‖a·τ − u − b_nom‖²
+///   min  Σ_k α_u,k(u_k − u_nom,k)² + α_τ(τ − τ_nom)² + α_b‖a·τ − u − b_nom‖²
 ///   s.t. u in a box (step length and width), τ in [τ_min, τ_max].
 /// With b eliminated it has three unknowns; it is solved exactly: the normal
 /// equations on every face of the box (27 of them: each unknown free, at its
@@ -27,7 +27,8 @@ struct StepTimingProblem {
   double tau_nom = 1.0;                             ///< e^{ωT_nom}
   Eigen::Vector2d u_min = Eigen::Vector2d::Constant(-1e9), u_max = Eigen::Vector2d::Constant(1e9);  ///< [m]
   double tau_min = 1.0, tau_max = 1e9;
-  double w_u = 1.0, w_tau = 1.0, w_b = 1.0;         ///< α_u, α_τ, α_b (> 0)
+  Eigen::Vector2d w_u = Eigen::Vector2d::Ones();     ///< α_u per axis (along, across the step) (> 0)
+  double w_tau = 1.0, w_b = 1.0;                    ///< α_τ, α_b (> 0)
 };
 
 struct StepTimingSolution {

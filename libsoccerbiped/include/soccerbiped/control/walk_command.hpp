@@ -35,6 +35,14 @@ struct SwingAdjust {
   bool torso_without_load = false;
 };
 
+/// A footstep in the world: where the swing ankle should land and how the foot
+/// should be turned, and optionally how long the step should take.
+struct FootstepTarget {
+  Eigen::Vector2d p_W = Eigen::Vector2d::Zero();  ///< the ankle's landing point [m], W (on the ground)
+  double yaw = 0.0;                               ///< the landing foot's heading [rad], about W z
+  std::optional<double> duration;                 ///< the step's time [s]; empty: the walk's choice
+};
+
 /// Walk targets set by a program or a higher-level skill.
 struct WalkCommand {
   double speed = 0.9;     ///< forward speed [m/s]
@@ -47,6 +55,11 @@ struct WalkCommand {
   /// its balance strategy's business (SimbiconBalance: the step's time and a
   /// learned swing-hip roll). Set it at the step's start and keep it to touch-down.
   std::optional<Eigen::Vector2d> footstep_C;
+  /// The same request fixed in the world, with the foot's yaw (the footstep
+  /// walk, CapturePointBalance, follows it and prefers it to footstep_C; it
+  /// may change at any tick). The landing point moves from it only as far as
+  /// balance needs and the walk file's step bounds allow.
+  std::optional<FootstepTarget> footstep_W;
   /// Skill changes to the current swing (empty: plain walking).
   std::optional<SwingAdjust> swing;
   /// This step's swing plays the ball (a tap or a kick): with ball-aware

@@ -133,6 +133,7 @@ struct CapturePointDef {
   /// Weights of the step-timing problem (StepTimingProblem): footstep, time, DCM offset.
   /// A requested footstep is held hard; free walking lets the step move.
   double weight_footstep = 100.0, weight_time = 1.0, weight_offset = 1.0;
+  double weight_footstep_lateral = 100.0;  ///< across the step (the width)
   double free_weight_footstep = 1.0;
   double max_length_change = 0.15;     ///< a free walk's step grows or shrinks by at most this per step [m]
   /// A requested step is timed to be walked at the desired speed, at most this [m/s].
@@ -149,6 +150,8 @@ struct CapturePointDef {
   /// after touch-down it is measured [s], and the learning rate per step.
   double impact_gain = 0.2, impact_length = 0.27, impact_lateral = 0.009;
   double impact_window = 0.04, impact_rate = 0.2;
+  /// A step whose model error is larger than this was disturbed (a push, a slip): not learned from [m].
+  double model_outlier = 0.04;
   // The hip strategy: torso roll per metre of lateral DCM error left at touch-down [rad/m], and its limit [rad].
   double torso_roll_gain = 40.0, torso_roll_limit = 0.5;
   double torso_roll_rate = 4.0;        ///< [rad/s]

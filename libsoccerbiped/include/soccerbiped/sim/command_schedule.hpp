@@ -6,6 +6,8 @@
 /// footstep_plan_start and hands one request to each step. With an entry speed
 /// (a footstep walk's plan speed) the walk slows to it over the 2 s before the
 /// plan and holds it through the plan: a walker that enters a plan fast falls.
+/// A plan step is given both relative to the stance ankle (footstep_C) and
+/// fixed in the world (footstep_W, from the ankle where it landed).
 
 #include <optional>
 
@@ -18,6 +20,7 @@ namespace soccerbiped {
 /// Where the schedule is: the step count at which the footstep plan began.
 struct ScheduleState {
   std::optional<int> plan_start_steps;
+  double plan_heading = 0.0;  ///< the heading the plan starts from [rad]
 };
 
 class CommandSchedule {
@@ -32,6 +35,9 @@ class CommandSchedule {
   std::optional<int> plan_index(const GaitStatus& gait, const ScheduleState& state) const;
 
  private:
+  /// Plan step i in the world: from where the stance ankle landed, in the plan's frame.
+  void place_in_world(int i, const GaitStatus& gait, const ScheduleState& state, WalkCommand* c) const;
+
   const Scenario* scenario_;
   WalkCommand initial_;
   std::optional<double> plan_speed_;

@@ -86,6 +86,10 @@ struct Scenario {
   /// lateral distance toward the swing side (so a plan reads the same for
   /// either foot) [m], in the character frame.
   std::vector<Eigen::Vector2d> footstep_plan;
+  /// Per plan step, how far its frame turns from the last one [rad], + left
+  /// (empty: a straight plan). A step is laid out in the frame half-way through
+  /// its turn; the landing foot takes the new heading, and so does the walk.
+  std::vector<double> footstep_turns;
   double footstep_plan_start = 5.0;
   /// Velocity every body starts with [m/s], W: forward and toward the first
   /// stance foot, so the first step starts like a step in progress.
