@@ -134,37 +134,70 @@ double CapturePointBalance::step_duration(const BalanceInputs& in, double schedu
   p.u_nom = R_S.transpose() * (req.p_W + rotation2(req.yaw) * cop_S - pivot);
   p.tau_nom = std::exp(omega_ * T_nom);
   const double inward = in.stance == Side::kLeft ? 1.0 : -1.0;  // from the new foot back toward this one
-  // The offset wanted after the touch-down, and so before it: plus what the touch-down takes.
+  // The offset wanted after the touch-down, and so before it: plus what the
+  // touch-down takes, k·(L − L₀) along the step (longer steps lose more: the
+  // problem is solved for u' = (1 + k, 1)·u) and a constant sideways.
   const Eigen::Vector2d b_after(req.following_length / (p.tau_nom - 1.0), inward * def_.step_width / (1.0 + p.tau_nom));
-  const double length = (R_S.transpose() * (req.p_W - in.p_WStanceAnkle.head<2>())).x();
-  const Eigen::Vector2d b_nom =
-      req.requested ? Eigen::Vector2d(b_after + Eigen::Vector2d(m.impact_gain * std::max(0.0, length - def_.impact_length),
-                                                                -inward * m.impact_lateral))
-                    : b_after;
+  const double excess_nom = p.u_nom.x() + bias_S.x() - def_.impact_length;  // the step's length past L₀
+  const bool impact_modelled = req.requested || def_.impact_in_free_walk;
+  const double k = impact_modelled && excess_nom > 0.0 ? m.impact_gain : 0.0;
+  const Eigen::Vector2d stretch(1.0 + k, 1.0);
+  const Eigen::Vector2d impact_offset(k * (bias_S.x() - def_.impact_length),
+                                      impact_modelled ? -inward * m.impact_lateral : 0.0);
+  const Eigen::Vector2d b_nom = b_after + impact_offset;
   p.b_nom = b_nom;
+  p.u_nom = stretch.cwiseProduct(p.u_nom);
   const double outward = -inward;
   const double y0 = outward * def_.width_range.x(), y1 = outward * def_.width_range.y();
-  p.u_min = Eigen::Vector2d(def_.length_range.x(), std::min(y0, y1)) - bias_S;
-  p.u_max = Eigen::Vector2d(def_.length_range.y(), std::max(y0, y1)) - bias_S;
+  p.u_min = stretch.cwiseProduct(Eigen::Vector2d(def_.length_range.x(), std::min(y0, y1)) - bias_S);
+  p.u_max = stretch.cwiseProduct(Eigen::Vector2d(def_.length_range.y(), std::max(y0, y1)) - bias_S);
   p.tau_min = std::max(std::exp(omega_ * def_.step_time_min), std::exp(omega_ * (in.step_time + dt_)));
   p.tau_max = std::max(std::exp(omega_ * def_.step_time_max), p.tau_min);
-  p.w_u = req.requested ? Eigen::Vector2d(def_.weight_footstep, def_.weight_footstep_lateral)
-                        : Eigen::Vector2d::Constant(def_.free_weight_footstep);
+  p.w_u = (req.requested ? Eigen::Vector2d(def_.weight_footstep, def_.weight_footstep_lateral)
+                         : Eigen::Vector2d::Constant(def_.free_weight_footstep))
+              .cwiseQuotient(stretch.cwiseAbs2());
   p.w_tau = def_.weight_time;
   p.w_b = def_.weight_offset;
-  const StepTimingSolution step = solve_step_timing(p);
+  const StepTimingSolution step = solve_with_recovery(in, p, m);
 
   const double T = std::log(step.tau) / omega_;
-  const Eigen::Vector2d landing_cop = pivot + R_S * step.u;
+  const Eigen::Vector2d u = step.u.cwiseQuotient(stretch);
+  const Eigen::Vector2d landing_cop = pivot + R_S * u;
   m.landing_yaw = req.yaw;
   m.landing_W = on_ground(landing_cop - rotation2(req.yaw) * cop_S, def_.ankle_height);
   m.step_duration = T;
   memory.footstep_target_W.reset();
   if (req.requested) memory.footstep_target_W = on_ground(req.p_W, in.p_WStanceAnkle.z());
   plan_cop_and_roll(in, step, b_nom, T, m);
+  m.offset_S = p.a * step.tau - u;  // before the touch-down's loss (what learn_impact compares with)
   // For the model's learning: the CoP commanded, weighted as the DCM feels it.
   m.cop_integral_S += omega_ * std::exp(-omega_ * in.step_time) * m.cop_offset_S * dt_;
   return T;
+}
+
+StepTimingSolution CapturePointBalance::solve_with_recovery(const BalanceInputs& in, StepTimingProblem& p,
+                                                            CapturePointMemory& m) const {
+  // With the footstep held as asked, what the CoP can take of the DCM error
+  // at touch-down; past that (a push), the footstep yields, as much as the
+  // rest needs, and the problem is solved again for the CoP's share.
+  const StepTimingSolution held = solve_step_timing(p);
+  const double gain = std::exp(omega_ * std::max(std::log(held.tau) / omega_ - in.step_time, 0.0)) - 1.0;
+  const Eigen::Vector2d error = held.b - p.b_nom;
+  const Eigen::Vector2d cop = clamp_cop(error / std::max(gain, 1e-3));
+  const Eigen::Vector2d residual = error - gain * cop;
+  m.nominal_error_S = residual;
+  const double yield = 1.0 + (residual / def_.yield_error).squaredNorm();
+  if (yield < 1.0 + 1e-3) return held;
+  StepTimingProblem recovery = p;
+  recovery.w_u = p.w_u / yield;
+  recovery.b_nom = p.b_nom + gain * cop;
+  const StepTimingSolution moved = solve_step_timing(recovery);
+  return moved;
+}
+
+Eigen::Vector2d CapturePointBalance::clamp_cop(const Eigen::Vector2d& delta) const {
+  return {std::clamp(delta.x(), def_.cop_x_range.x() - def_.cop_nominal_x, def_.cop_x_range.y() - def_.cop_nominal_x),
+          std::clamp(delta.y(), -def_.cop_y_limit, def_.cop_y_limit)};
 }
 
 void CapturePointBalance::plan_cop_and_roll(const BalanceInputs& in, const StepTimingSolution& step,
@@ -173,9 +206,7 @@ void CapturePointBalance::plan_cop_and_roll(const BalanceInputs& in, const StepT
   // nominal point for the time left takes up: ξ(T) moves by −δ·(e^{ωΔ} − 1).
   const double gain = std::exp(omega_ * std::max(T - in.step_time, 0.0)) - 1.0;
   const Eigen::Vector2d error = step.b - b_nom;
-  Eigen::Vector2d delta = error / std::max(gain, 1e-3);
-  delta.x() = std::clamp(delta.x(), def_.cop_x_range.x() - def_.cop_nominal_x, def_.cop_x_range.y() - def_.cop_nominal_x);
-  delta.y() = std::clamp(delta.y(), -def_.cop_y_limit, def_.cop_y_limit);
+  const Eigen::Vector2d delta = clamp_cop(error / std::max(gain, 1e-3));
   m.cop_offset_S = delta;
   m.offset_S = step.b;
   m.offset_nominal_S = b_nom;

@@ -197,6 +197,7 @@ void read_capture_point(const JsonNode& n, CapturePointDef* c) {
         {"step_time_min", &c->step_time_min}, {"step_time_max", &c->step_time_max}, {"step_width", &c->step_width},
         {"weight_footstep", &c->weight_footstep}, {"weight_time", &c->weight_time},
         {"weight_offset", &c->weight_offset}, {"weight_footstep_lateral", &c->weight_footstep_lateral},
+        {"yield_error", &c->yield_error},
         {"model_outlier", &c->model_outlier}, {"free_weight_footstep", &c->free_weight_footstep},
         {"clearance", &c->clearance}, {"plan_speed", &c->plan_speed},
         {"plan_deceleration", &c->plan_deceleration}, {"reach_fraction", &c->reach_fraction},
@@ -220,6 +221,7 @@ void read_capture_point(const JsonNode& n, CapturePointDef* c) {
   read_gain_scale(n, "swing_knee_gain_scale", &c->swing_knee_gain_scale);
   if (n.has("velocity_feedforward")) c->velocity_feedforward = n.at("velocity_feedforward").boolean();
   if (n.has("gravity_feedforward")) c->gravity_feedforward = n.at("gravity_feedforward").boolean();
+  if (n.has("impact_in_free_walk")) c->impact_in_free_walk = n.at("impact_in_free_walk").boolean();
   if (!(c->step_time_min <= c->step_time_max))
     n.fail(fmt::format("needs step_time_min <= step_time_max, got {} / {}", c->step_time_min, c->step_time_max));
   if (c->reach_fraction > 1.0) n.at("reach_fraction").fail("must be in (0, 1]");

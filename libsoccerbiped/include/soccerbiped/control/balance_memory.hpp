@@ -31,6 +31,7 @@ struct CapturePointMemory {
   Eigen::Vector2d dcm_W = Eigen::Vector2d::Zero();      ///< ξ this tick [m]
   Eigen::Vector2d offset_S = Eigen::Vector2d::Zero();      ///< DCM offset b at touch-down as planned now [m], S
   Eigen::Vector2d offset_nominal_S = Eigen::Vector2d::Zero();  ///< the b it aims at [m], S
+  Eigen::Vector2d nominal_error_S = Eigen::Vector2d::Zero();   ///< b − b_nom the nominal step and time would leave [m], S
   Eigen::Vector2d cop_offset_S = Eigen::Vector2d::Zero();  ///< the stance CoP's shift from nominal [m], S
   double torso_roll = 0.0;             ///< [rad]
   double free_step_length = 0.0;       ///< the free walk's last planned step [m]

@@ -45,6 +45,8 @@ class CapturePointBalance final : public BalanceStrategy {
  private:
   struct Request;
   Request requested_step(const BalanceInputs& in, double T_nom, BalanceMemory& memory) const;
+  StepTimingSolution solve_with_recovery(const BalanceInputs& in, StepTimingProblem& p, CapturePointMemory& m) const;
+  Eigen::Vector2d clamp_cop(const Eigen::Vector2d& delta_S) const;
   void plan_cop_and_roll(const BalanceInputs& in, const StepTimingSolution& step, const Eigen::Vector2d& b_nom,
                          double T, CapturePointMemory& m) const;
   void track_swing_path(const BalanceInputs& in, CapturePointMemory& m) const;

@@ -135,6 +135,9 @@ struct CapturePointDef {
   double weight_footstep = 100.0, weight_time = 1.0, weight_offset = 1.0;
   double weight_footstep_lateral = 100.0;  ///< across the step (the width)
   double free_weight_footstep = 1.0;
+  /// The footstep weights fall as 1/(1 + (e/yield_error)²) with the DCM error e
+  /// the nominal step would leave at touch-down [m].
+  double yield_error = 0.05;
   double max_length_change = 0.15;     ///< a free walk's step grows or shrinks by at most this per step [m]
   /// A requested step is timed to be walked at the desired speed, at most this [m/s].
   double plan_speed = 0.7;
@@ -150,6 +153,7 @@ struct CapturePointDef {
   /// after touch-down it is measured [s], and the learning rate per step.
   double impact_gain = 0.2, impact_length = 0.27, impact_lateral = 0.009;
   double impact_window = 0.04, impact_rate = 0.2;
+  bool impact_in_free_walk = true;     ///< plan free steps with the loss too (else only requested ones)
   /// A step whose model error is larger than this was disturbed (a push, a slip): not learned from [m].
   double model_outlier = 0.04;
   // The hip strategy: torso roll per metre of lateral DCM error left at touch-down [rad/m], and its limit [rad].
