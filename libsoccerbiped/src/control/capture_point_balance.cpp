@@ -91,88 +91,116 @@ CapturePointBalance::Request CapturePointBalance::requested_step(const BalanceIn
   return Request{m.request_W, m.request_yaw, m.requested, m.following_length};
 }
 
+// The stance this tick: its frame S, nominal CoP point u₀, the DCM, and the
+// pivot the pendulum turns about (u₀ plus the CoP bias learned for this side).
+struct CapturePointBalance::Stance {
+  int side = 0;
+  double yaw = 0.0;                                // [rad]
+  Eigen::Matrix2d R_S = Eigen::Matrix2d::Identity();
+  Eigen::Vector2d u0 = Eigen::Vector2d::Zero();    // [m], W
+  Eigen::Vector2d xi = Eigen::Vector2d::Zero();    // [m], W
+  Eigen::Vector2d bias = Eigen::Vector2d::Zero();  // [m], S
+  Eigen::Vector2d pivot = Eigen::Vector2d::Zero(); // [m], W
+};
+
 double CapturePointBalance::step_duration(const BalanceInputs& in, double scheduled, double skill_scale,
                                           BalanceMemory& memory) const {
   CapturePointMemory& m = memory.capture_point;
-  const CharacterState& s = in.state;
-  const int st = index_of(in.stance);
-  const double yaw_st = heading_of(s.bodies[foot_body_[st]].q_WB);
-  const Eigen::Matrix2d R_S = rotation2(yaw_st);
+  const Stance stance = observe_stance(in, m);
+  const double T_guess = std::clamp(scheduled * skill_scale, def_.step_time_min, def_.step_time_max);
+  const Request req = requested_step(in, T_guess, memory);
+  m.started = true;
+  const double T_nom = nominal_step_time(in, req, T_guess, m);
+  Eigen::Vector2d stretch;
+  StepTimingProblem p = timing_problem(in, stance, req, T_nom, m, &stretch);
+  const StepTimingSolution step = solve_with_recovery(in, p, m);
+
+  const double T = std::log(step.tau) / omega_;
+  const Eigen::Vector2d u = step.u.cwiseQuotient(stretch);
   const Eigen::Vector2d cop_S(def_.cop_nominal_x, 0.0);
-  const Eigen::Vector2d u0 = in.p_WStanceAnkle.head<2>() + R_S * cop_S;
-  const Eigen::Vector2d xi = s.p_WCom.head<2>() + s.v_WCom.head<2>() / omega_;
-  m.dcm_W = xi;
+  m.landing_yaw = req.yaw;
+  m.landing_W = on_ground(stance.pivot + stance.R_S * u - rotation2(req.yaw) * cop_S, def_.ankle_height);
+  m.step_duration = T;
+  memory.footstep_target_W.reset();
+  if (req.requested) memory.footstep_target_W = on_ground(req.p_W, in.p_WStanceAnkle.z());
+  plan_cop_and_roll(in, step, p.b_nom, T, m);
+  m.offset_S = p.a * step.tau - u;  // before the touch-down's loss (what learn_impact compares with)
+  // For the model's learning: the CoP commanded, weighted as the DCM feels it.
+  m.cop_integral_S += omega_ * std::exp(-omega_ * in.step_time) * m.cop_offset_S * dt_;
+  return T;
+}
+
+CapturePointBalance::Stance CapturePointBalance::observe_stance(const BalanceInputs& in, CapturePointMemory& m) const {
+  const CharacterState& s = in.state;
+  Stance st;
+  st.side = index_of(in.stance);
+  st.yaw = heading_of(s.bodies[foot_body_[st.side]].q_WB);
+  st.R_S = rotation2(st.yaw);
+  st.u0 = in.p_WStanceAnkle.head<2>() + st.R_S * Eigen::Vector2d(def_.cop_nominal_x, 0.0);
+  st.xi = s.p_WCom.head<2>() + s.v_WCom.head<2>() / omega_;
+  m.dcm_W = st.xi;
   if (!m.started) {
     m.impact_gain = def_.impact_gain;
     m.impact_lateral = def_.impact_lateral;
   }
-  if (m.impact_pending && in.step_time >= def_.impact_window) learn_impact(xi, u0, R_S, in.step_time, m);
+  if (m.impact_pending && in.step_time >= def_.impact_window) learn_impact(st.xi, st.u0, st.R_S, in.step_time, m);
   if (in.step_start) {
-    m.u0_W = u0;
-    m.stance_yaw = yaw_st;
-    m.step_start_dcm_S = R_S.transpose() * (xi - u0);
+    m.u0_W = st.u0;
+    m.stance_yaw = st.yaw;
+    m.step_start_dcm_S = st.R_S.transpose() * (st.xi - st.u0);
     m.cop_integral_S.setZero();
+    m.step_start_speed = (st.R_S.transpose() * s.v_WCom.head<2>()).x();
   }
-  // The nominal step time: the speed schedule's, as a skill scales it; a
-  // requested step is timed to be walked at the desired speed.
-  double T_nom = std::clamp(scheduled * skill_scale, def_.step_time_min, def_.step_time_max);
-  const Request req = requested_step(in, T_nom, memory);
-  if (in.step_start) m.step_start_speed = (R_S.transpose() * s.v_WCom.head<2>()).x();
-  if (req.requested)
-    T_nom = std::clamp(std::abs(m.request_C.x()) / std::max(0.1, std::min(in.v_des, def_.plan_speed)),
-                       def_.step_time_min, def_.step_time_max);
-  if (in.command.footstep_W && in.command.footstep_W->duration)
-    T_nom = std::clamp(*in.command.footstep_W->duration, def_.step_time_min, def_.step_time_max);
-  m.started = true;
+  st.bias = m.cop_bias_S[st.side];
+  st.pivot = st.u0 + st.R_S * st.bias;
+  return st;
+}
 
-  // The step-timing problem in S, relative to the pivot: the nominal CoP
-  // point plus what the character has shown the pendulum misses.
-  const Eigen::Vector2d bias_S = m.cop_bias_S[st];
-  const Eigen::Vector2d pivot = u0 + R_S * bias_S;
+double CapturePointBalance::nominal_step_time(const BalanceInputs& in, const Request& req, double scheduled,
+                                              const CapturePointMemory& m) const {
+  // The speed schedule's, as a skill scales it; a requested step is timed to
+  // be walked at the desired speed (at most the plan speed), or as it asks.
+  double T = scheduled;
+  if (req.requested)
+    T = std::abs(m.request_C.x()) / std::max(0.1, std::min(in.v_des, def_.plan_speed));
+  if (in.command.footstep_W && in.command.footstep_W->duration) T = *in.command.footstep_W->duration;
+  return std::clamp(T, def_.step_time_min, def_.step_time_max);
+}
+
+StepTimingProblem CapturePointBalance::timing_problem(const BalanceInputs& in, const Stance& st, const Request& req,
+                                                      double T_nom, const CapturePointMemory& m,
+                                                      Eigen::Vector2d* stretch) const {
+  // In S, relative to the pivot (CoP points, not ankles).
+  const Eigen::Vector2d cop_S(def_.cop_nominal_x, 0.0);
   StepTimingProblem p;
-  p.a = R_S.transpose() * (xi - pivot) * std::exp(-omega_ * in.step_time);
-  p.u_nom = R_S.transpose() * (req.p_W + rotation2(req.yaw) * cop_S - pivot);
+  p.a = st.R_S.transpose() * (st.xi - st.pivot) * std::exp(-omega_ * in.step_time);
+  p.u_nom = st.R_S.transpose() * (req.p_W + rotation2(req.yaw) * cop_S - st.pivot);
   p.tau_nom = std::exp(omega_ * T_nom);
   const double inward = in.stance == Side::kLeft ? 1.0 : -1.0;  // from the new foot back toward this one
   // The offset wanted after the touch-down, and so before it: plus what the
   // touch-down takes, k·(L − L₀) along the step (longer steps lose more: the
   // problem is solved for u' = (1 + k, 1)·u) and a constant sideways.
   const Eigen::Vector2d b_after(req.following_length / (p.tau_nom - 1.0), inward * def_.step_width / (1.0 + p.tau_nom));
-  const double excess_nom = p.u_nom.x() + bias_S.x() - def_.impact_length;  // the step's length past L₀
+  const double excess_nom = p.u_nom.x() + st.bias.x() - def_.impact_length;  // the step's length past L₀
   const bool impact_modelled = req.requested || def_.impact_in_free_walk;
   const double k = impact_modelled && excess_nom > 0.0 ? m.impact_gain : 0.0;
-  const Eigen::Vector2d stretch(1.0 + k, 1.0);
-  const Eigen::Vector2d impact_offset(k * (bias_S.x() - def_.impact_length),
+  *stretch = Eigen::Vector2d(1.0 + k, 1.0);
+  const Eigen::Vector2d impact_offset(k * (st.bias.x() - def_.impact_length),
                                       impact_modelled ? -inward * m.impact_lateral : 0.0);
-  const Eigen::Vector2d b_nom = b_after + impact_offset;
-  p.b_nom = b_nom;
-  p.u_nom = stretch.cwiseProduct(p.u_nom);
+  p.b_nom = b_after + impact_offset;
+  p.u_nom = stretch->cwiseProduct(p.u_nom);
   const double outward = -inward;
   const double y0 = outward * def_.width_range.x(), y1 = outward * def_.width_range.y();
-  p.u_min = stretch.cwiseProduct(Eigen::Vector2d(def_.length_range.x(), std::min(y0, y1)) - bias_S);
-  p.u_max = stretch.cwiseProduct(Eigen::Vector2d(def_.length_range.y(), std::max(y0, y1)) - bias_S);
+  p.u_min = stretch->cwiseProduct(Eigen::Vector2d(def_.length_range.x(), std::min(y0, y1)) - st.bias);
+  p.u_max = stretch->cwiseProduct(Eigen::Vector2d(def_.length_range.y(), std::max(y0, y1)) - st.bias);
   p.tau_min = std::max(std::exp(omega_ * def_.step_time_min), std::exp(omega_ * (in.step_time + dt_)));
   p.tau_max = std::max(std::exp(omega_ * def_.step_time_max), p.tau_min);
   p.w_u = (req.requested ? Eigen::Vector2d(def_.weight_footstep, def_.weight_footstep_lateral)
                          : Eigen::Vector2d::Constant(def_.free_weight_footstep))
-              .cwiseQuotient(stretch.cwiseAbs2());
+              .cwiseQuotient(stretch->cwiseAbs2());
   p.w_tau = def_.weight_time;
   p.w_b = def_.weight_offset;
-  const StepTimingSolution step = solve_with_recovery(in, p, m);
-
-  const double T = std::log(step.tau) / omega_;
-  const Eigen::Vector2d u = step.u.cwiseQuotient(stretch);
-  const Eigen::Vector2d landing_cop = pivot + R_S * u;
-  m.landing_yaw = req.yaw;
-  m.landing_W = on_ground(landing_cop - rotation2(req.yaw) * cop_S, def_.ankle_height);
-  m.step_duration = T;
-  memory.footstep_target_W.reset();
-  if (req.requested) memory.footstep_target_W = on_ground(req.p_W, in.p_WStanceAnkle.z());
-  plan_cop_and_roll(in, step, b_nom, T, m);
-  m.offset_S = p.a * step.tau - u;  // before the touch-down's loss (what learn_impact compares with)
-  // For the model's learning: the CoP commanded, weighted as the DCM feels it.
-  m.cop_integral_S += omega_ * std::exp(-omega_ * in.step_time) * m.cop_offset_S * dt_;
-  return T;
+  return p;
 }
 
 StepTimingSolution CapturePointBalance::solve_with_recovery(const BalanceInputs& in, StepTimingProblem& p,

@@ -44,7 +44,13 @@ class CapturePointBalance final : public BalanceStrategy {
 
  private:
   struct Request;
+  struct Stance;
+  Stance observe_stance(const BalanceInputs& in, CapturePointMemory& m) const;
   Request requested_step(const BalanceInputs& in, double T_nom, BalanceMemory& memory) const;
+  double nominal_step_time(const BalanceInputs& in, const Request& req, double scheduled,
+                           const CapturePointMemory& m) const;
+  StepTimingProblem timing_problem(const BalanceInputs& in, const Stance& st, const Request& req, double T_nom,
+                                   const CapturePointMemory& m, Eigen::Vector2d* stretch) const;
   StepTimingSolution solve_with_recovery(const BalanceInputs& in, StepTimingProblem& p, CapturePointMemory& m) const;
   Eigen::Vector2d clamp_cop(const Eigen::Vector2d& delta_S) const;
   void plan_cop_and_roll(const BalanceInputs& in, const StepTimingSolution& step, const Eigen::Vector2d& b_nom,
