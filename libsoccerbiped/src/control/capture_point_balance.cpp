@@ -37,6 +37,10 @@ CapturePointBalance::CapturePointBalance(const CapturePointDef& def, const Chara
     foot_body_[side] = model.joints[legs.ankle[side]].child;
     thigh_body_[side] = model.joints[legs.knee[side]].parent;
   }
+  // The toe body's centre from the ankle, in the foot's frame (the zero pose's).
+  const JointDef& ankle = model.joints[legs.ankle[0]];
+  for (const JointDef& j : model.joints)
+    if (j.parent == ankle.child) toe_offset_F_ = j.anchor_P - j.anchor_C - ankle.anchor_C;
   mass_.resize(model.bodies.size());
   for (std::size_t b = 0; b < model.bodies.size(); ++b) mass_[b] = model.bodies[b].mass;
   total_mass_ = model.total_mass();
@@ -194,6 +198,9 @@ StepTimingProblem CapturePointBalance::timing_problem(const BalanceInputs& in, c
   p.u_min = stretch->cwiseProduct(Eigen::Vector2d(def_.length_range.x(), std::min(y0, y1)) - st.bias);
   p.u_max = stretch->cwiseProduct(Eigen::Vector2d(def_.length_range.y(), std::max(y0, y1)) - st.bias);
   p.tau_min = std::max(std::exp(omega_ * def_.step_time_min), std::exp(omega_ * (in.step_time + dt_)));
+  if (m.touch_active) {
+    p.tau_min = std::max(p.tau_min, std::exp(omega_ * (m.touch_landing_time + def_.touch_descent)));
+  }
   p.tau_max = std::max(std::exp(omega_ * def_.step_time_max), p.tau_min);
   p.w_u = (req.requested ? Eigen::Vector2d(def_.weight_footstep, def_.weight_footstep_lateral)
                          : Eigen::Vector2d::Constant(def_.free_weight_footstep))
@@ -260,12 +267,24 @@ void CapturePointBalance::track_swing_path(const BalanceInputs& in, CapturePoint
     m.swing.p = s.joints[legs_.ankle[sw]].anchor_W;
     m.swing.v = s.bodies[foot_body_[sw]].v_WB;
     m.swing.a.setZero();
+    m.touch_active = false;
+  }
+  if (in.command.swing_touch && !m.touch_active) begin_touch(*in.command.swing_touch, in.step_time, m);
+  if (m.touch_active && in.step_time + dt_ <= m.touch_time + def_.touch_follow) {
+    track_touch(in, m);
+    return;
   }
   const double T = m.step_duration;
-  const double reach = def_.reach_fraction * T - in.step_time;
+  // Over the target at a share of T (a touch's landing: when it can be, if later).
+  const double reach = std::max(def_.reach_fraction * T, m.touch_active ? m.touch_landing_time : 0.0) - in.step_time;
   PathState next = min_jerk_step(m.swing, m.landing_W, Eigen::Vector3d::Zero(), reach, dt_);
-  // Height: up and over on the step's clock, then a little below the ground so it lands.
   const double progress = (in.step_time + dt_) / T;
+  if (m.touch_active && progress < 1.0) {
+    // After a touch: straight to the landing (the quintic's own height), then down.
+    m.swing = next;
+    return;
+  }
+  // Height: up and over on the step's clock, then a little below the ground so it lands.
   if (progress < 1.0) {
     next.p.z() = def_.ankle_height + swing_height(progress, def_.clearance, def_.clearance_shape);
     next.v.z() = swing_height_rate(progress, def_.clearance, def_.clearance_shape) / T;
@@ -275,6 +294,43 @@ void CapturePointBalance::track_swing_path(const BalanceInputs& in, CapturePoint
   }
   next.a.z() = 0.0;
   m.swing = next;
+}
+
+double CapturePointBalance::quintic_time(double distance) const {
+  // A quintic's peak acceleration over a distance d in time t is about 5.77·d/t².
+  return std::sqrt(5.77 * distance / def_.touch_acceleration);
+}
+
+void CapturePointBalance::begin_touch(const SwingTouch& touch, double step_time, CapturePointMemory& m) const {
+  m.touch_active = true;
+  m.touch_v_W = touch.v_W;
+  // The toe is rigid on the flat foot, turned as it will land.
+  const Eigen::Vector2d toe_xy = rotation2(m.landing_yaw) * toe_offset_F_.head<2>();
+  m.touch_ankle_W = touch.p_W - Eigen::Vector3d(toe_xy.x(), toe_xy.y(), toe_offset_F_.z());
+  if (touch.time) {
+    m.touch_time = *touch.time;
+    return;
+  }
+  const double approach = quintic_time((m.touch_ankle_W - m.touch_v_W * def_.touch_run - m.swing.p).norm());
+  m.touch_time = std::max(def_.touch_share * m.step_duration, step_time + approach + def_.touch_run);
+  // The landing gets its time, as gentle as the approach (to the landing as
+  // planned now; fixed for the step, or a longer step would ask for more).
+  const Eigen::Vector3d p_follow = m.touch_ankle_W + m.touch_v_W * def_.touch_follow;
+  const double landing = std::max(def_.touch_landing, quintic_time((m.landing_W - p_follow).norm()));
+  m.touch_landing_time = m.touch_time + def_.touch_follow + landing;
+}
+
+void CapturePointBalance::track_touch(const BalanceInputs& in, CapturePointMemory& m) const {
+  const double t_next = in.step_time + dt_;
+  const double run_start = m.touch_time - def_.touch_run;
+  if (t_next < run_start) {
+    // To the start of the run, arriving at the touch's velocity.
+    const Eigen::Vector3d p_run = m.touch_ankle_W - m.touch_v_W * def_.touch_run;
+    m.swing = min_jerk_step(m.swing, p_run, m.touch_v_W, run_start - in.step_time, dt_);
+  } else {
+    // Through the point at constant velocity.
+    m.swing = PathState{m.touch_ankle_W + m.touch_v_W * (t_next - m.touch_time), m.touch_v_W, Eigen::Vector3d::Zero()};
+  }
 }
 
 void CapturePointBalance::swing_leg_targets(const BalanceInputs& in, const CapturePointMemory& m,
@@ -356,6 +412,7 @@ void CapturePointBalance::touchdown(const CharacterState& state, const Touchdown
   // commanded, against the DCM measured: the error is what a CoP c off the
   // commanded one would have made, −c·(e^{ωT} − 1).
   CapturePointMemory& m = memory.capture_point;
+  m.touch_active = false;  // a touch lasts its step
   if (!m.started || !(t.step_time > 0.05)) return;
   // The touch-down itself is learned from a moment later (learn_impact).
   const Eigen::Matrix2d R_old = rotation2(m.stance_yaw);

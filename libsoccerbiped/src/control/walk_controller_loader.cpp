@@ -199,7 +199,10 @@ void read_capture_point(const JsonNode& n, CapturePointDef* c) {
         {"weight_offset", &c->weight_offset}, {"weight_footstep_lateral", &c->weight_footstep_lateral},
         {"yield_error", &c->yield_error},
         {"model_outlier", &c->model_outlier}, {"free_weight_footstep", &c->free_weight_footstep},
-        {"clearance", &c->clearance}, {"plan_speed", &c->plan_speed},
+        {"clearance", &c->clearance}, {"plan_speed", &c->plan_speed}, {"touch_run", &c->touch_run},
+        {"touch_share", &c->touch_share}, {"touch_follow", &c->touch_follow},
+        {"touch_landing", &c->touch_landing}, {"touch_acceleration", &c->touch_acceleration},
+        {"touch_descent", &c->touch_descent},
         {"plan_deceleration", &c->plan_deceleration}, {"reach_fraction", &c->reach_fraction},
         {"clearance_shape", &c->clearance_shape}, {"ankle_height", &c->ankle_height}})
     if (n.has(key)) *value = n.at(key).positive();

@@ -61,6 +61,12 @@ struct CapturePointMemory {
   double impact_length = 0.0;                                  ///< its step length [m]
   double impact_inward = 0.0;                                  ///< ±1: toward the old stance foot
   bool started = false;                ///< a step has been planned since the walk began
+  // A swing touch under way (WalkCommand::swing_touch), fixed for the step.
+  bool touch_active = false;
+  Eigen::Vector3d touch_ankle_W = Eigen::Vector3d::Zero();  ///< where the ankle is as the toe passes the point [m]
+  Eigen::Vector3d touch_v_W = Eigen::Vector3d::Zero();      ///< [m/s]
+  double touch_time = 0.0;                                  ///< from the step's start [s]
+  double touch_landing_time = 0.0;                          ///< the foot is over the landing then, from the step's start [s]
 };
 
 struct BalanceMemory {

@@ -13,6 +13,10 @@
 ///   CoP shift δ = (b − b_nom)/(e^{ω(T−t)} − 1), within the sole
 ///   torso roll = −k·(lateral DCM error left after δ), within ±limit
 ///
+/// A swing touch (WalkCommand::swing_touch) bends the path through the point:
+/// a quintic to the start of a straight run at the touch's velocity, the run,
+/// then a quintic to the landing.
+///
 /// The footstep is the command's (footstep_C, relative to the stance ankle in
 /// the heading frame), else one the steering gives: forward v_des·T, sideways
 /// the nominal width plus v_y·T, T from the speed schedule.
@@ -56,6 +60,10 @@ class CapturePointBalance final : public BalanceStrategy {
   void plan_cop_and_roll(const BalanceInputs& in, const StepTimingSolution& step, const Eigen::Vector2d& b_nom,
                          double T, CapturePointMemory& m) const;
   void track_swing_path(const BalanceInputs& in, CapturePointMemory& m) const;
+  /// The least time a swing quintic over `distance` [m] needs within touch_acceleration [s].
+  double quintic_time(double distance) const;
+  void begin_touch(const SwingTouch& touch, double step_time, CapturePointMemory& m) const;
+  void track_touch(const BalanceInputs& in, CapturePointMemory& m) const;
   void learn_impact(const Eigen::Vector2d& xi, const Eigen::Vector2d& u0, const Eigen::Matrix2d& R_S, double t,
                     CapturePointMemory& m) const;
   void swing_leg_targets(const BalanceInputs& in, const CapturePointMemory& m, PoseTargets* pose) const;
@@ -73,6 +81,7 @@ class CapturePointBalance final : public BalanceStrategy {
   double total_mass_ = 0.0;               // [kg]
   std::vector<std::vector<int>> below_;   // per joint: the bodies it carries
   int root_ = 0;
+  Eigen::Vector3d toe_offset_F_ = Eigen::Vector3d::Zero();  // the toe body's centre from the ankle, foot frame [m]
 };
 
 }  // namespace soccerbiped

@@ -43,6 +43,15 @@ struct FootstepTarget {
   std::optional<double> duration;                 ///< the step's time [s]; empty: the walk's choice
 };
 
+/// A touch of the swing foot on its way (a ball touch): the toe passes a point
+/// with a velocity, then the foot lands where the walk plans it.
+struct SwingTouch {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< the point the toe (its body's centre) passes [m], W
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();  ///< its velocity there [m/s], W
+  /// When, from the step's start [s]; empty: the walk's choice (a share of the step).
+  std::optional<double> time;
+};
+
 /// Walk targets set by a program or a higher-level skill.
 struct WalkCommand {
   double speed = 0.9;     ///< forward speed [m/s]
@@ -60,6 +69,8 @@ struct WalkCommand {
   /// may change at any tick). The landing point moves from it only as far as
   /// balance needs and the walk file's step bounds allow.
   std::optional<FootstepTarget> footstep_W;
+  /// A touch for the current swing (the footstep walk; it is held for the step).
+  std::optional<SwingTouch> swing_touch;
   /// Skill changes to the current swing (empty: plain walking).
   std::optional<SwingAdjust> swing;
   /// This step's swing plays the ball (a tap or a kick): with ball-aware

@@ -167,6 +167,15 @@ struct CapturePointDef {
   double touchdown_depth = 0.03;       ///< past T it aims this far below the ground [m]
   double ankle_height = 0.053;         ///< ankle above the ground with the sole flat [m]
   GainScale swing_hip_gain_scale{10.0, 6.0}, swing_knee_gain_scale{2.2, 1.0};
+  /// A swing touch (WalkCommand::swing_touch): the toe runs at the touch's
+  /// velocity from `touch_run` before the touch to `touch_follow` after it [s];
+  /// the landing then has at least `touch_landing` [s] (the step is lengthened
+  /// for it). When the command gives no time, the touch comes at
+  /// `touch_share` of the step, or later if the foot's way to the run would
+  /// need more than `touch_acceleration` [m/s²] (the stance foot would slip).
+  double touch_run = 0.05, touch_follow = 0.03, touch_landing = 0.15, touch_share = 0.55;
+  double touch_acceleration = 15.0;
+  double touch_descent = 0.05;  ///< after a touch's landing path, the step lasts at least this [s]
   bool velocity_feedforward = true;    ///< the servos damp toward the path's joint velocities
   bool gravity_feedforward = true;     ///< the swing servos carry the leg's weight
 };
