@@ -71,7 +71,8 @@ target_link_libraries(soccerbiped_contract_tests PRIVATE soccerbiped_test_main s
 catch_discover_tests(soccerbiped_contract_tests TEST_PREFIX "contract: " PROPERTIES LABELS contract)
 
 # ---- scenario tests: the real controllers for seconds to minutes -----------
-add_executable(soccerbiped_scenario_tests scenario/test_walk_scenarios.cpp scenario/test_soccer_scenarios.cpp)
+add_executable(soccerbiped_scenario_tests scenario/test_walk_scenarios.cpp scenario/test_footstep_walk_scenarios.cpp
+               scenario/test_soccer_scenarios.cpp)
 target_link_libraries(soccerbiped_scenario_tests PRIVATE soccerbiped_test_main soccerbiped_test_support)
 catch_discover_tests(soccerbiped_scenario_tests TEST_PREFIX "scenario: " PROPERTIES LABELS scenario)
 
@@ -121,7 +122,11 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
     --push 1,1e15,0,0,0.2 --duration 2)
   sb_cli_test("walk: turn before the start" ${_w} 2 "--turn: -5,1: time must be >= 0" --turn -5,1)
   sb_cli_test("walk: footsteps before the start" ${_w} 2 "--footsteps-from: must be >= 0, got -3" --footsteps-from -3)
-  sb_cli_test("walk: a footstep no leg can take" ${_w} 2 "--footstep: 2,0.2: X must be in \\[-0.3, 0.8\\]" --footstep 2,0.2)
+  sb_cli_test("walk: a footstep no leg can take" ${_w} 2 "--footstep: 2,0.2: unreachable: X must be in \\[-0.3, 0.8\\]" --footstep 2,0.2)
+  sb_cli_test("walk: a footstep crossing the stance foot" ${_w} 2 "--footstep: 0.3,-0.1: unreachable: .*would cross the stance foot"
+    --balance capture-point --footstep 0.3,-0.1)
+  sb_cli_test("walk: a footstep turning too far" ${_w} 2 "--footstep: 0.3,0.2,2: TURN must be within ±0.8 rad per step"
+    --balance capture-point --footstep 0.3,0.2,2)
   sb_cli_test("walk: unwritable svg" ${_w} 2 "--svg: /no/such/dir/p.svg: cannot open file for writing"
     --svg /no/such/dir/p.svg --duration 0.1)
   sb_cli_test("walk: a short walk succeeds" ${_w} 0 "success" --duration 1)
@@ -149,7 +154,7 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
     --fel off --fel-load ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_walk.json)
   set(_e soccerbiped-eval)
   set(_wp run --family walk-push --trials 2)
-  sb_cli_test("eval: unknown family" ${_e} 2 "unknown family 'dribbel' \\(known: walk-push, push-bisect, footsteps, kick, kick-long, kick-aim, kick-distance, dribble, moving-ball\\)"
+  sb_cli_test("eval: unknown family" ${_e} 2 "unknown family 'dribbel' \\(known: walk-push, push-bisect, footsteps, footsteps-width, footsteps-turn, footsteps-fresh, kick, kick-long, kick-aim, kick-distance, dribble, moving-ball\\)"
     run --family dribbel --trials 2)
   sb_cli_test("eval: zero trials" ${_e} 2 "--trials: must be > 0, got 0" run --family walk-push --trials 0)
   sb_cli_test("eval: negative trials" ${_e} 2 "--trials: must be > 0, got -3" run --family walk-push --trials -3)

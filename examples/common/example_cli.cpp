@@ -105,9 +105,10 @@ void add_walk_options(CLI::App& app, WalkOptions& o) {
   app.add_option("--speed-at", o.speeds, "T,V: from time T walk at V m/s; repeatable");
   app.add_option("--sideways-at", o.laterals, "T,V: from time T step sideways at V m/s (+ left); repeatable");
   app.add_option("--footstep", o.footsteps,
-                 "X,Y: request the next step's ankle X forward of the stance ankle and Y toward the swing side [m]; "
-                 "repeatable, taken in order. The step's time and a learned hip roll steer the landing: within a few cm "
-                 "for lengths 0.2-0.55 m that change smoothly at the walk's own width, not for widths that vary");
+                 "X,Y[,TURN]: request the next step's ankle X forward of the stance ankle and Y toward the swing side "
+                 "[m], the plan's frame turned by TURN [rad, + left]; repeatable, taken in order. With --balance "
+                 "capture-point the steps land within 1-2 cm; the SIMBICON walk steers only by the step's time and a "
+                 "learned hip roll (a few cm, at the walk's own width)");
   app.add_option("--footsteps-from", o.footsteps_from, "time the first requested step may start [s]")
       ->capture_default_str();
 }
@@ -130,12 +131,25 @@ void apply_walk_options(const CLI::App& app, const WalkOptions& o, Scenario* s) 
     const auto v = parse_number_list(t, 2, "--turn");
     s->headings.push_back({event_time(v[0], t, "--turn"), heading_in_range(v[1], t, "--turn")});
   }
+  // X,Y or X,Y,TURN; a plan with any turn gets a turn (0 if not given) for every step.
+  std::vector<double> turns;
+  bool turning = false;
   for (const std::string& t : o.footsteps) {
-    const auto v = parse_number_list(t, 2, "--footstep");
-    if (!(v[0] >= -0.3 && v[0] <= 0.8 && v[1] >= 0.05 && v[1] <= 0.5))
-      throw DataError("--footstep", t, "X must be in [-0.3, 0.8] and Y in [0.05, 0.5] m (a step a leg can take)");
+    const bool with_turn = std::count(t.begin(), t.end(), ',') == 2;
+    const auto v = parse_number_list(t, with_turn ? 3 : 2, "--footstep");
+    if (!(v[0] >= kMinFootstepLength && v[0] <= kMaxFootstepLength && v[1] >= kMinFootstepWidth &&
+          v[1] <= kMaxFootstepWidth))
+      throw DataError("--footstep", t,
+                      fmt::format("unreachable: X must be in [{}, {}] and Y in [{}, {}] m (a step a leg can take; "
+                                  "a smaller Y would cross the stance foot)",
+                                  kMinFootstepLength, kMaxFootstepLength, kMinFootstepWidth, kMaxFootstepWidth));
+    if (with_turn && !(std::abs(v[2]) <= kMaxFootstepTurn))
+      throw DataError("--footstep", t, fmt::format("TURN must be within ±{} rad per step", kMaxFootstepTurn));
     s->footstep_plan.emplace_back(v[0], v[1]);
+    turns.push_back(with_turn ? v[2] : 0.0);
+    turning = turning || with_turn;
   }
+  if (turning) s->footstep_turns = turns;
   s->footstep_plan_start = require_finite(o.footsteps_from, "--footsteps-from");
   if (s->footstep_plan_start < 0)
     throw DataError("--footsteps-from", "", fmt::format("must be >= 0, got {}", s->footstep_plan_start));

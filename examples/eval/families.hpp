@@ -17,6 +17,10 @@ FamilyDef push_bisect_family();
 /// The walk asked for runs of footsteps of wandering length and width;
 /// success = no fall and every step within the tolerance.
 FamilyDef footsteps_family();
+/// footsteps with the width wandering too, with turning plans, and with every step drawn afresh.
+FamilyDef footsteps_width_family();
+FamilyDef footsteps_turn_family();
+FamilyDef footsteps_fresh_family();
 /// The soccer skills (soccer_families.cpp): a penalty kick from a random start,
 /// an open-field kick of a commanded distance, a dribble, a rolling ball.
 FamilyDef kick_family();

@@ -1,8 +1,12 @@
-// footsteps: the default walk asked for a run of footsteps whose length and
-// width wander from the walk's own step (a bounded random walk per step), so
-// the landing accuracy of WalkCommand::footstep_C is measured over many plans.
+// footsteps: the walk asked for a run of footsteps whose length and width
+// wander from the walk's own step (a bounded random walk per step) or are drawn
+// afresh each step, optionally turning by a random angle per step, so the
+// landing accuracy of requested footsteps is measured over many plans.
 // Success = no fall and every requested step landed within the tolerance.
 // The detail table pools the steps: the distribution of the landing miss.
+// Four families share this code and differ in their ranges only:
+// footsteps (length wanders), footsteps-width (width wanders too),
+// footsteps-turn (turning plans), footsteps-fresh (every step drawn afresh).
 
 #include <algorithm>
 #include <cmath>
@@ -32,7 +36,9 @@ struct FootstepRanges {
   double duration = 0.0;
   int steps = 0;
   Range length, length_change, width, width_change;
-  double tolerance = 0.0;  // [m]
+  bool fresh = false;        // each step drawn afresh from length x width (no wander)
+  std::optional<Range> turn;  // each step's turn [rad], + left; empty: straight plans
+  double tolerance = 0.0;    // [m]
 };
 
 TrialResult run_trial(const FootstepRanges& g, const TrialInput& in) {
@@ -46,11 +52,17 @@ TrialResult run_trial(const FootstepRanges& g, const TrialInput& in) {
   double length = std::clamp(kNaturalLength, g.length.lower, g.length.upper);
   double width = std::clamp(kNaturalWidth, g.width.lower, g.width.upper);
   for (int k = 0; k < g.steps; ++k) {
-    length = std::clamp(length + in.rng->uniform(g.length_change.lower, g.length_change.upper), g.length.lower,
-                        g.length.upper);
-    width = std::clamp(width + in.rng->uniform(g.width_change.lower, g.width_change.upper), g.width.lower,
-                       g.width.upper);
+    if (g.fresh) {
+      length = in.rng->uniform(g.length.lower, g.length.upper);
+      width = in.rng->uniform(g.width.lower, g.width.upper);
+    } else {
+      length = std::clamp(length + in.rng->uniform(g.length_change.lower, g.length_change.upper), g.length.lower,
+                          g.length.upper);
+      width = std::clamp(width + in.rng->uniform(g.width_change.lower, g.width_change.upper), g.width.lower,
+                         g.width.upper);
+    }
     s.footstep_plan.emplace_back(length, width);
+    if (g.turn) s.footstep_turns.push_back(in.rng->uniform(g.turn->lower, g.turn->upper));
   }
   apply_balance_choice(in.balance, false, &s);
   const ScenarioReport r = run_scenario(s, *in.backends);
@@ -62,7 +74,13 @@ TrialResult run_trial(const FootstepRanges& g, const TrialInput& in) {
 
   TrialResult out;
   nlohmann::json plan = nlohmann::json::array();
-  for (const Eigen::Vector2d& f : s.footstep_plan) plan.push_back({f.x(), f.y()});
+  for (std::size_t k = 0; k < s.footstep_plan.size(); ++k) {
+    const Eigen::Vector2d& f = s.footstep_plan[k];
+    if (g.turn)
+      plan.push_back({f.x(), f.y(), s.footstep_turns[k]});
+    else
+      plan.push_back({f.x(), f.y()});
+  }
   out.params = {{"duration", g.duration}, {"plan", plan}};
   out.fell = r.fell;
   std::vector<double> sorted = misses;
@@ -86,12 +104,16 @@ TrialResult run_trial(const FootstepRanges& g, const TrialInput& in) {
   // fmt's "{}" prints the shortest text that reads back as the same double.
   out.replay = fmt::format("soccerbiped-walk --backend {} --duration {} --seed {}", in.backend, g.duration, in.seed);
   if (!in.balance.empty()) out.replay += " --balance " + in.balance;
-  for (const Eigen::Vector2d& f : s.footstep_plan) out.replay += fmt::format(" --footstep {},{}", f.x(), f.y());
+  for (std::size_t k = 0; k < s.footstep_plan.size(); ++k) {
+    const Eigen::Vector2d& f = s.footstep_plan[k];
+    out.replay += g.turn ? fmt::format(" --footstep {},{},{}", f.x(), f.y(), s.footstep_turns[k])
+                         : fmt::format(" --footstep {},{}", f.x(), f.y());
+  }
   return out;
 }
 
 TrialFn configure(const RangesSection& s, const RunSettings& settings) {
-  s.allow_only({"duration", "steps", "length", "length_change", "width", "width_change", "tolerance"});
+  s.allow_only({"duration", "steps", "draw", "length", "length_change", "width", "width_change", "turn", "tolerance"});
   FootstepRanges g;
   g.duration = settings.duration ? *settings.duration : s.positive("duration");
   const double steps = s.number("steps");
@@ -99,10 +121,16 @@ TrialFn configure(const RangesSection& s, const RunSettings& settings) {
     s.fail("steps", fmt::format("must be a whole number in [1, {}], got {}", kMaxSteps, steps));
   g.steps = static_cast<int>(steps);
   // The bounds of what soccerbiped-walk --footstep accepts.
-  g.length = s.range("length", -0.3, 0.8);
-  g.width = s.range("width", 0.05, 0.5);
-  g.length_change = s.range("length_change", -0.5, 0.5);
-  g.width_change = s.range("width_change", -0.3, 0.3);
+  g.length = s.range("length", kMinFootstepLength, kMaxFootstepLength);
+  g.width = s.range("width", kMinFootstepWidth, kMaxFootstepWidth);
+  const std::string draw = s.has("draw") ? s.text("draw") : "wander";
+  if (draw != "wander" && draw != "fresh") s.fail("draw", fmt::format("must be wander or fresh, got {}", draw));
+  g.fresh = draw == "fresh";
+  if (!g.fresh) {
+    g.length_change = s.range("length_change", -0.5, 0.5);
+    g.width_change = s.range("width_change", -0.3, 0.3);
+  }
+  if (s.has("turn")) g.turn = s.range("turn", -kMaxFootstepTurn, kMaxFootstepTurn);
   g.tolerance = s.positive("tolerance");
   // Steps start after 5 s (Scenario::footstep_plan_start) and take 0.45-0.7 s.
   const double needed = 5.0 + 0.75 * g.steps;
@@ -141,20 +169,31 @@ std::string miss_distribution(const std::vector<const TrialRecord*>& records) {
   return md;
 }
 
-}  // namespace
-
-FamilyDef footsteps_family() {
+FamilyDef footsteps_family(const std::string& name, const std::string& plans) {
   FamilyDef f;
-  f.name = "footsteps";
-  f.summary =
-      "the default walk asked for a run of footsteps whose length and width wander per step; success = no fall "
-      "and every step landed within the tolerance";
+  f.name = name;
+  f.summary = "the walk asked for " + plans + "; success = no fall and every step landed within the tolerance";
   f.metrics = {{"median_miss_cm", "median miss [cm]", 1},
                {"largest_miss_cm", "largest miss [cm]", 1},
                {"within_tolerance_pct", "within tolerance [%]", 0}};
   f.configure = configure;
   f.detail_tables = miss_distribution;
   return f;
+}
+
+}  // namespace
+
+FamilyDef footsteps_family() {
+  return footsteps_family("footsteps", "a run of footsteps whose length wanders per step");
+}
+FamilyDef footsteps_width_family() {
+  return footsteps_family("footsteps-width", "a run of footsteps whose length and width wander per step");
+}
+FamilyDef footsteps_turn_family() {
+  return footsteps_family("footsteps-turn", "a run of footsteps that turn by a random angle per step");
+}
+FamilyDef footsteps_fresh_family() {
+  return footsteps_family("footsteps-fresh", "a run of footsteps each drawn afresh from a length and width range");
 }
 
 }  // namespace soccerbiped::eval

@@ -64,6 +64,14 @@ double RangesSection::number(const char* key) const {
   return x;
 }
 
+bool RangesSection::has(const char* key) const { return value_->contains(key); }
+
+std::string RangesSection::text(const char* key) const {
+  const nlohmann::json& v = member(key);
+  if (!v.is_string()) fail(key, fmt::format("expected a string, got {}", type_name(v)));
+  return v.get<std::string>();
+}
+
 double RangesSection::positive(const char* key) const {
   const double x = number(key);
   if (!(x > 0)) fail(key, fmt::format("must be > 0, got {}", x));

@@ -28,6 +28,8 @@ class RangesSection {
   /// Fails on any key not in `known` (catches typos that would silently use
   /// defaults); keys starting with '_' are comments.
   void allow_only(std::initializer_list<const char*> known) const;
+  bool has(const char* key) const;         ///< the key is present (for optional keys)
+  std::string text(const char* key) const;  ///< a string
   double number(const char* key) const;    ///< finite
   double positive(const char* key) const;  ///< finite, > 0
   /// [lower, upper] with lower <= upper, both within [min, max].

@@ -118,7 +118,8 @@ TEST_CASE("ranges errors name the file, the JSON path and the reason") {
   CHECK_THROWS_WITH(RangesFile::load("/no/such/ranges.json"),
                     Equals("/no/such/ranges.json: cannot open file for reading"));
   CHECK_THROWS_WITH(find_family("penalty"),
-                    Equals("--family: unknown family 'penalty' (known: walk-push, push-bisect, footsteps, kick, kick-long, kick-aim, "
+                    Equals("--family: unknown family 'penalty' (known: walk-push, push-bisect, footsteps, footsteps-width, "
+                           "footsteps-turn, footsteps-fresh, kick, kick-long, kick-aim, "
                            "kick-distance, "
                            "dribble, moving-ball)"));
 }

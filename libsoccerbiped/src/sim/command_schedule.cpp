@@ -47,33 +47,52 @@ void CommandSchedule::place_in_world(int i, const GaitStatus& gait, const Schedu
   if (!s.footstep_turns.empty()) c->heading = before + turn;
 }
 
-WalkCommand CommandSchedule::command(double t, const GaitStatus& gait, ScheduleState& state) const {
+void CommandSchedule::begin_or_end_plan(double t, const GaitStatus& gait, ScheduleState& state) const {
   const Scenario& s = *scenario_;
-  WalkCommand c = initial_;
-  c.heading = latest(s.headings, t, c.heading, [](const HeadingEvent& e) { return e.heading; });
-  c.speed = latest(s.speeds, t, c.speed, [](const SpeedEvent& e) { return e.speed; });
-  c.lateral_speed = latest(s.lateral_speeds, t, c.lateral_speed, [](const LateralEvent& e) { return e.lateral_speed; });
   // The plan begins at the start of a step (not the first).
   if (!state.plan_start_steps && !s.footstep_plan.empty() && t >= s.footstep_plan_start && gait.phase < 0.05 &&
       gait.steps_taken > 0) {
     state.plan_start_steps = gait.steps_taken;
     state.plan_heading = gait.heading_reference;
   }
-  const bool plan_ahead = plan_speed_ && !s.footstep_plan.empty() &&
-                          (!state.plan_start_steps || plan_index(gait, state));
-  if (plan_ahead && c.speed > *plan_speed_) {
-    const double u = std::clamp((t - (s.footstep_plan_start - kPlanEntryRamp)) / kPlanEntryRamp, 0.0, 1.0);
-    c.speed += u * (*plan_speed_ - c.speed);
+  if (state.plan_start_steps && !state.plan_end_time && !plan_index(gait, state)) {
+    state.plan_end_time = t;
+    state.plan_end_heading = state.plan_heading;
+    for (double turn : s.footstep_turns) state.plan_end_heading += turn;
   }
-  if (state.plan_start_steps) {
-    c.footstep_C.reset();
-    if (const std::optional<int> i = plan_index(gait, state)) {
-      // Plans give the width toward the swing side; the command is in the heading frame.
-      const Eigen::Vector2d& f = s.footstep_plan[*i];
-      const double outward = gait.stance == Side::kLeft ? -1.0 : 1.0;
-      c.footstep_C = Eigen::Vector2d(f.x(), outward * f.y());
-      place_in_world(*i, gait, state, &c);
-    }
+}
+
+// A footstep walk slows to the plan speed over the ramp before the plan, holds
+// it through the plan and takes as long to speed up again after it.
+void CommandSchedule::pace_for_plan(double t, const ScheduleState& state, WalkCommand* c) const {
+  const Scenario& s = *scenario_;
+  if (!plan_speed_ || s.footstep_plan.empty() || c->speed <= *plan_speed_) return;
+  double u = std::clamp((t - (s.footstep_plan_start - kPlanEntryRamp)) / kPlanEntryRamp, 0.0, 1.0);
+  if (state.plan_end_time) u = 1.0 - std::clamp((t - *state.plan_end_time) / kPlanEntryRamp, 0.0, 1.0);
+  c->speed += u * (*plan_speed_ - c->speed);
+}
+
+WalkCommand CommandSchedule::command(double t, const GaitStatus& gait, ScheduleState& state) const {
+  const Scenario& s = *scenario_;
+  WalkCommand c = initial_;
+  const auto newest_heading = std::find_if(s.headings.rbegin(), s.headings.rend(),
+                                           [&](const HeadingEvent& e) { return e.time <= t; });
+  c.heading = latest(s.headings, t, c.heading, [](const HeadingEvent& e) { return e.heading; });
+  c.speed = latest(s.speeds, t, c.speed, [](const SpeedEvent& e) { return e.speed; });
+  c.lateral_speed = latest(s.lateral_speeds, t, c.lateral_speed, [](const LateralEvent& e) { return e.lateral_speed; });
+  begin_or_end_plan(t, gait, state);
+  pace_for_plan(t, state, &c);
+  if (!state.plan_start_steps) return c;
+  c.footstep_C.reset();
+  if (const std::optional<int> i = plan_index(gait, state)) {
+    // Plans give the width toward the swing side; the command is in the heading frame.
+    const Eigen::Vector2d& f = s.footstep_plan[*i];
+    const double outward = gait.stance == Side::kLeft ? -1.0 : 1.0;
+    c.footstep_C = Eigen::Vector2d(f.x(), outward * f.y());
+    place_in_world(*i, gait, state, &c);
+  } else if (!s.footstep_turns.empty() &&
+             (newest_heading == s.headings.rend() || newest_heading->time <= *state.plan_end_time)) {
+    c.heading = state.plan_end_heading;  // a turning plan leaves the walker facing its last step's way
   }
   return c;
 }

@@ -11,6 +11,29 @@ namespace {
 
 constexpr double kMaxFieldRadius = 1000.0;  // [m]
 
+// A footstep out of a leg's reach is refused here: the walk would only clamp
+// it (CapturePointBalance) or miss it, and the caller should know.
+void validate_footstep_plan(const Scenario& s) {
+  for (std::size_t i = 0; i < s.footstep_plan.size(); ++i) {
+    const Eigen::Vector2d& f = s.footstep_plan[i];
+    if (!(f.x() >= kMinFootstepLength && f.x() <= kMaxFootstepLength && f.y() >= kMinFootstepWidth &&
+          f.y() <= kMaxFootstepWidth))
+      throw DataError("scenario", fmt::format("footstep_plan/{}", i),
+                      fmt::format("({}, {}) m is unreachable: length must be in [{}, {}] and width in [{}, {}] m "
+                                  "(narrower would cross the stance foot)",
+                                  f.x(), f.y(), kMinFootstepLength, kMaxFootstepLength, kMinFootstepWidth,
+                                  kMaxFootstepWidth));
+  }
+  if (!s.footstep_turns.empty() && s.footstep_turns.size() != s.footstep_plan.size())
+    throw DataError("scenario", "footstep_turns",
+                    fmt::format("has {} turns for {} footsteps (one per step, or none)", s.footstep_turns.size(),
+                                s.footstep_plan.size()));
+  for (std::size_t i = 0; i < s.footstep_turns.size(); ++i)
+    if (!(std::abs(s.footstep_turns[i]) <= kMaxFootstepTurn))
+      throw DataError("scenario", fmt::format("footstep_turns/{}", i),
+                      fmt::format("must be within ±{} rad per step, got {}", kMaxFootstepTurn, s.footstep_turns[i]));
+}
+
 }  // namespace
 
 void validate_scenario(const Scenario& s) {
@@ -52,6 +75,7 @@ void validate_scenario(const Scenario& s) {
   if (!(std::abs(s.command.heading) <= kMaxHeading))
     throw DataError("scenario", "heading",
                     fmt::format("must be within ±{:.4g} rad (radians, not degrees), got {}", kMaxHeading, s.command.heading));
+  validate_footstep_plan(s);
   if (!(s.gain_scale > 0 && s.gain_scale <= kMaxGainScale))
     throw DataError("scenario", "gain_scale", fmt::format("must be in (0, {}], got {}", kMaxGainScale, s.gain_scale));
   if (s.ball && (!s.ball->p_W.allFinite() || !s.ball->v_W.allFinite()))

@@ -39,6 +39,13 @@ constexpr double kMaxLateralSpeed = 1.0;
 constexpr double kMaxHeading = 4.0 * 3.14159265358979323846;
 /// gain_scale is accepted in (0, kMaxGainScale].
 constexpr double kMaxGainScale = 100.0;
+/// A plan's footsteps are accepted within a leg's reach: length (x) in
+/// [kMinFootstepLength, kMaxFootstepLength], width (y) in [kMinFootstepWidth,
+/// kMaxFootstepWidth] (narrower would cross the stance foot) [m], turns within
+/// ±kMaxFootstepTurn [rad] per step. Anything else is a DataError, never a fall.
+constexpr double kMinFootstepLength = -0.3, kMaxFootstepLength = 0.8;
+constexpr double kMinFootstepWidth = 0.05, kMaxFootstepWidth = 0.5;
+constexpr double kMaxFootstepTurn = 0.8;
 
 struct HeadingEvent { double time = 0.0; double heading = 0.0; };
 struct SpeedEvent { double time = 0.0; double speed = 0.0; };

@@ -1,0 +1,218 @@
+// Scenario tests of the footstep walk (CapturePointBalance on the human-feet
+// character): footstep plans, speeds, swing touches, on every backend.
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "soccerbiped/control/walk_controller.hpp"
+#include "soccerbiped/control/walk_controller_loader.hpp"
+#include "soccerbiped/model/character_loader.hpp"
+#include "soccerbiped/model/data_error.hpp"
+#include "soccerbiped/sim/fall_detector.hpp"
+#include "soccerbiped/sim/report.hpp"
+#include "soccerbiped/sim/scenario.hpp"
+#include "soccerbiped/sim/scenario_run.hpp"
+#include "test_backends.hpp"
+
+using namespace soccerbiped;
+using soccerbiped::testing::backend_names;
+using soccerbiped::testing::backends;
+
+namespace {
+
+Scenario footstep_walk(const std::string& backend, double duration) {
+  Scenario s;
+  s.backend = backend;
+  s.duration = duration;
+  s.character = human_feet_character();
+  s.controller = capture_point_walk_controller(s.character);
+  return s;
+}
+
+// Landing misses [m] of the requested footsteps, in plan order.
+std::vector<double> misses(const ScenarioReport& r) {
+  std::vector<double> e;
+  for (const Footstep& f : r.footsteps)
+    if (f.target_W) e.push_back((f.p_W - *f.target_W).head<2>().norm());
+  return e;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+double largest(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
+
+// A plan that first shortens the walk's step to stand-still length.
+void add_slow_down(Scenario* s) {
+  for (double length : {0.3, 0.15, 0.0}) s->footstep_plan.emplace_back(length, 0.2);
+}
+
+}  // namespace
+
+TEST_CASE("footstep walk: a 20-step plan of wandering lengths and widths lands within 3 cm", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  Scenario s = footstep_walk(backend, 22.0);
+  for (int k = 0; k < 20; ++k)  // lengths 0.25-0.5 m, widths 0.15-0.25 m, out of phase
+    s.footstep_plan.emplace_back(0.375 + 0.125 * std::sin(2.0 * M_PI * k / 10.0),
+                                 0.2 + 0.05 * std::cos(2.0 * M_PI * k / 7.0));
+  const ScenarioReport r = run_scenario(s, backends());
+  REQUIRE_FALSE(r.fell);
+  const std::vector<double> e = misses(r);
+  REQUIRE(e.size() == 20);
+  INFO("median " << median(e) << " m, largest " << largest(e) << " m");
+  CHECK(median(e) <= 0.015);
+  CHECK(largest(e) <= 0.03);
+}
+
+TEST_CASE("footstep walk: backward steps of 0.2 m, sideways 0.4 m and a 180 degree turn on the spot", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  const int plan = GENERATE(0, 1, 2);
+  INFO("backend " << backend << ", plan " << plan);
+  Scenario s = footstep_walk(backend, 16.0);
+  add_slow_down(&s);
+  const std::size_t entry = s.footstep_plan.size();
+  if (plan == 0) {
+    for (double length : {-0.1, -0.2, -0.2, -0.2, -0.2, -0.2, -0.2, -0.1, 0.0}) s.footstep_plan.emplace_back(length, 0.2);
+  } else if (plan == 1) {  // one foot steps out 0.1 m, the other closes: four times
+    for (int k = 0; k < 4; ++k) {
+      s.footstep_plan.emplace_back(0.0, 0.3);
+      s.footstep_plan.emplace_back(0.0, 0.2);
+    }
+  } else {
+    s.footstep_plan.resize(entry + 8, Eigen::Vector2d(0.0, 0.2));
+    s.footstep_turns.assign(entry, 0.0);
+    s.footstep_turns.resize(entry + 8, M_PI / 8.0);
+  }
+  s.footstep_plan.emplace_back(0.15, 0.2);  // and walks on
+  if (!s.footstep_turns.empty()) s.footstep_turns.push_back(0.0);
+  const ScenarioReport r = run_scenario(s, backends());
+  REQUIRE_FALSE(r.fell);
+  const std::vector<double> e = misses(r);
+  REQUIRE(e.size() == s.footstep_plan.size());
+  INFO("largest miss " << largest(e) << " m");
+  CHECK(largest(e) <= 0.03);
+  // The plan did what it says: where the last plan step landed relative to the first after the entry.
+  std::vector<Eigen::Vector3d> landed_W;
+  for (const Footstep& f : r.footsteps)
+    if (f.target_W) landed_W.push_back(f.p_W);
+  const Eigen::Vector3d moved = landed_W.back() - landed_W[entry - 1];
+  if (plan == 0) CHECK(moved.x() < -1.0);
+  if (plan == 1) {  // the same foot before and after the eight sideways steps
+    const Eigen::Vector3d sideways = landed_W[entry + 7] - landed_W[entry - 1];
+    CHECK(std::abs(sideways.y()) > 0.3);
+    CHECK(std::abs(sideways.x()) < 0.15);
+  }
+  if (plan == 2) CHECK(moved.head<2>().norm() < 0.4);
+}
+
+TEST_CASE("footstep walk: commanded speeds 0.3 and 0.9 m/s met within 5 percent", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  const double speed = GENERATE(0.3, 0.9);
+  INFO("backend " << backend << ", speed " << speed);
+  Scenario s = footstep_walk(backend, 60.0);
+  s.speed = speed;
+  const ScenarioReport r = run_scenario(s, backends());
+  REQUIRE_FALSE(r.fell);
+  CHECK(r.mean_speed_along(0.0, 40.0, 60.0) == Approx(speed).epsilon(0.05));
+}
+
+TEST_CASE("footstep walk: a plan step out of a leg's reach is refused, naming the step", "[scenario]") {
+  Scenario s = footstep_walk("ode", 10.0);
+  s.footstep_plan = {{0.3, 0.2}, {2.0, 0.2}};
+  CHECK_THROWS_WITH(validate_scenario(s), Catch::Contains("footstep_plan/1") && Catch::Contains("unreachable"));
+  s.footstep_plan = {{0.3, 0.2}, {0.3, -0.1}};  // crossing the stance foot
+  CHECK_THROWS_WITH(validate_scenario(s), Catch::Contains("footstep_plan/1") && Catch::Contains("cross"));
+  s.footstep_plan = {{0.3, 0.2}};
+  s.footstep_turns = {0.1, 0.2};
+  CHECK_THROWS_WITH(validate_scenario(s), Catch::Contains("footstep_turns"));
+}
+
+namespace {
+
+struct TouchOutcome {
+  double closest = 1e9;      // the toe's closest approach to the asked point [m]
+  double speed_there = 0.0;  // the toe's speed at it [m/s]
+  bool fell = false;
+};
+
+// Walks the footstep walk at 0.7 m/s; the first step after 6 s is asked to
+// pass its toe `ahead` m in front of the stance ankle, in the swing foot's
+// lane, at ball-centre height, with `speed` along heading + `direction`; the
+// walk then goes on for 3 s.
+TouchOutcome swing_touch(const std::string& backend, double ahead, double speed, double direction) {
+  const CharacterModel& biped = human_feet_character();
+  std::unique_ptr<World> world = backends().create(backend);
+  CharacterPose pose = biped.default_pose;
+  pose.v_W = Eigen::Vector3d(0.4, 0.25, 0.0);
+  const CharacterId id = world->add_character(biped, pose);
+  constexpr double dt = 1.0 / 2000.0;
+  const WalkController walk(biped, capture_point_walk_controller(biped), dt);
+  WalkMemory memory = walk.initial_memory();
+  WalkCommand command;
+  command.speed = 0.7;
+  CharacterState state;
+  std::vector<Eigen::Vector3d> tau(biped.joints.size());
+  std::optional<int> touch_step;
+  Eigen::Vector3d p_touch_W = Eigen::Vector3d::Zero();
+  int toe = -1;
+  TouchOutcome out;
+  double end_time = 1e9;
+  while (state.time < end_time) {
+    world->read_character_state(id, &state);
+    const GaitStatus g = walk.status(memory);
+    if (!touch_step && state.time > 6.0 && g.phase < 0.01 && g.steps_taken > 0) {
+      touch_step = g.steps_taken;
+      toe = biped.body_index(g.swing == Side::kLeft ? "lToes" : "rToes");
+      const double h = g.heading_reference;
+      const Eigen::Vector2d forward(std::cos(h), std::sin(h)), left(-std::sin(h), std::cos(h));
+      const double lane = g.swing == Side::kLeft ? 0.2 : -0.2;  // the swing foot's lane at the walk's width [m]
+      const Eigen::Vector2d p =
+          state.joints[walk.legs().ankle_of(g.stance)].anchor_W.head<2>() + ahead * forward + lane * left;
+      p_touch_W = Eigen::Vector3d(p.x(), p.y(), 0.11);
+      SwingTouch t;
+      t.p_W = p_touch_W;
+      t.v_W = speed * Eigen::Vector3d(std::cos(h + direction), std::sin(h + direction), 0.0);
+      command.swing_touch = t;
+      end_time = state.time + 3.0;
+    }
+    if (touch_step && g.steps_taken != *touch_step) command.swing_touch.reset();
+    walk.compute(state, command, memory, tau.data());
+    world->add_joint_torques(id, tau.data(), static_cast<int>(tau.size()));
+    world->step(dt);
+    world->read_character_state(id, &state);
+    if (command.swing_touch) {
+      const BodyState& b = state.bodies[toe];
+      const double d = (b.p_WB - p_touch_W).norm();
+      if (d < out.closest) {
+        out.closest = d;
+        out.speed_there = b.v_WB.norm();
+      }
+    }
+    if (check_fall(biped, state).fell) {
+      out.fell = true;
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("footstep walk: a swing touch passes within 2 cm at the asked speed, and the walk goes on", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  struct Case { double ahead, speed, direction; };
+  const Case c = GENERATE(Case{0.1, 0.5, 0.0}, Case{0.2, 1.0, 0.4}, Case{0.3, 1.5, -0.4}, Case{0.2, 1.5, 0.0});
+  INFO("backend " << backend << ": " << c.ahead << " m ahead at " << c.speed << " m/s, direction " << c.direction);
+  const TouchOutcome t = swing_touch(backend, c.ahead, c.speed, c.direction);
+  INFO("closest " << t.closest << " m at " << t.speed_there << " m/s");
+  CHECK_FALSE(t.fell);
+  CHECK(t.closest <= 0.02);
+  CHECK(t.speed_there == Approx(c.speed).margin(0.2));
+}
