@@ -1,8 +1,8 @@
 // Walk benchmarks (Google Benchmark; built, not run as tests):
 //   peak RSS of one 20 s walk scenario per engine,
 //   real-time factor of a 60 s walk per engine,
-//   walk controller compute per control tick,
-//   engine step time with zero torques vs with the walk controller, and the
+//   walk controller compute per control tick (SIMBICON and the footstep walk),
+//   engine step time with zero torques vs with the walk controller (either), and the
 //   two interleaved on the same walk as the library's overhead ratio.
 
 #include <sys/resource.h>
@@ -33,8 +33,22 @@ std::string backend_arg(const benchmark::State& state) {
   return builtin_backends().names().at(static_cast<std::size_t>(state.range(0)));
 }
 
+// Which walk a benchmark runs: the seed's SIMBICON walk on the default
+// character, or the footstep walk (capture-point balance) on the human-feet one.
+enum class Walk { kSimbicon, kFootstep };
+
+const CharacterModel& character_of(Walk walk) {
+  return walk == Walk::kFootstep ? human_feet_character() : default_character();
+}
+
+WalkControllerDef controller_of(Walk walk) {
+  return walk == Walk::kFootstep ? capture_point_walk_controller(human_feet_character())
+                                 : default_walk_controller(default_character());
+}
+
 // A world with the biped walking for `warmup` seconds, the controller and state.
 struct Walking {
+  const CharacterModel& model;
   std::unique_ptr<World> world;
   CharacterId id;
   WalkController controller;
@@ -43,14 +57,15 @@ struct Walking {
   std::vector<Eigen::Vector3d> tau;
   WalkCommand command;
 
-  Walking(const std::string& backend, double warmup)
-      : world(builtin_backends().create(backend)),
-        controller(default_character(), default_walk_controller(default_character()), kDt),
+  Walking(const std::string& backend, double warmup, Walk walk = Walk::kSimbicon)
+      : model(character_of(walk)),
+        world(builtin_backends().create(backend)),
+        controller(model, controller_of(walk), kDt),
         memory(controller.initial_memory()),
-        tau(default_character().joints.size()) {
-    CharacterPose pose = default_character().default_pose;
+        tau(model.joints.size()) {
+    CharacterPose pose = model.default_pose;
     pose.v_W = Eigen::Vector3d(0.4, 0.25, 0);
-    id = world->add_character(default_character(), pose);
+    id = world->add_character(model, pose);
     command.speed = 0.9;
     world->read_character_state(id, &state);
     for (int i = 0; i < static_cast<int>(warmup / kDt); ++i) tick(true);
@@ -115,18 +130,23 @@ void BM_WalkRealTimeFactor(benchmark::State& state) {
   state.SetLabel(backend);
 }
 
+// range(0): the walk (0 SIMBICON, 1 the footstep walk).
 void BM_ControllerTick(benchmark::State& state) {
-  Walking w(builtin_backends().names().front(), 2.0);
+  const Walk walk = static_cast<Walk>(state.range(0));
+  Walking w(builtin_backends().names().front(), 2.0, walk);
   for (auto _ : state) {
     w.controller.compute(w.state, w.command, w.memory, w.tau.data());
     benchmark::DoNotOptimize(w.tau.data());
   }
+  state.SetLabel(walk == Walk::kFootstep ? "footstep walk" : "simbicon");
 }
 
+// range(0): the backend, range(1): the walk.
 void BM_StepWithController(benchmark::State& state) {
-  Walking w(backend_arg(state), 2.0);
+  const Walk walk = static_cast<Walk>(state.range(1));
+  Walking w(backend_arg(state), 2.0, walk);
   for (auto _ : state) w.tick(true);
-  state.SetLabel(backend_arg(state));
+  state.SetLabel(backend_arg(state) + (walk == Walk::kFootstep ? ", footstep walk" : ", simbicon"));
 }
 
 void BM_StepZeroTorque(benchmark::State& state) {
@@ -183,12 +203,17 @@ void backends_args(benchmark::internal::Benchmark* b) {
   for (std::size_t i = 0; i < builtin_backends().names().size(); ++i) b->Arg(static_cast<int>(i));
 }
 
+void backends_and_walks(benchmark::internal::Benchmark* b) {
+  for (std::size_t i = 0; i < builtin_backends().names().size(); ++i)
+    for (int walk : {0, 1}) b->Args({static_cast<int>(i), walk});
+}
+
 }  // namespace
 
 BENCHMARK(BM_ScenarioPeakRss)->Apply(backends_args)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_WalkRealTimeFactor)->Apply(backends_args)->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK(BM_ControllerTick)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_StepWithController)->Apply(backends_args)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ControllerTick)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StepWithController)->Apply(backends_and_walks)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StepZeroTorque)->Apply(backends_args)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OverheadRatio)->Apply(backends_args)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

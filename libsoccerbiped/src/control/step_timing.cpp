@@ -24,6 +24,9 @@ StepTimingSolution solve_step_timing(const StepTimingProblem& p) {
 
   StepTimingSolution best;
   best.cost = std::numeric_limits<double>::infinity();
+  // Face 0 (every unknown free) is the unconstrained minimiser: when it is
+  // inside the bounds no other face can cost less (the cost is convex), and
+  // that is the common case, so the other 26 are tried only when it is not.
   for (int face = 0; face < 27; ++face) {
     // Each unknown: 0 free, 1 at its lower bound, 2 at its upper bound.
     Eigen::Matrix3d A = H;
@@ -35,7 +38,7 @@ StepTimingSolution solve_step_timing(const StepTimingProblem& p) {
       A(i, i) = 1.0;
       rhs[i] = code % 3 == 1 ? lower[i] : upper[i];
     }
-    const Eigen::Vector3d z = A.partialPivLu().solve(rhs);
+    const Eigen::Vector3d z = A.inverse() * rhs;  // closed form; A is never singular (H is positive definite)
     const double slack = 1e-12;
     if (((z - lower).array() < -slack).any() || ((z - upper).array() > slack).any()) continue;
     const double cost = step_timing_cost(p, z.head<2>(), z[2]);
@@ -44,6 +47,7 @@ StepTimingSolution solve_step_timing(const StepTimingProblem& p) {
       best.u = z.head<2>();
       best.tau = z[2];
     }
+    if (face == 0) break;  // feasible and unconstrained: the minimum
   }
   best.b = p.a * best.tau - best.u;
   return best;
