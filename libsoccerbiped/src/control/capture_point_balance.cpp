@@ -28,6 +28,7 @@ struct CapturePointBalance::Request {
   double yaw = 0.0;                               // the landing foot's [rad]
   bool requested = false;                         // the command's (held hard), not the free walk's
   double following_length = 0.0;                  // the step after it, for the DCM offset wanted [m]
+  double following_width = 0.0;                   // and its width [m]
 };
 
 CapturePointBalance::CapturePointBalance(const CapturePointDef& def, const CharacterModel& model,
@@ -67,8 +68,16 @@ CapturePointBalance::Request CapturePointBalance::requested_step(const BalanceIn
     m.request_yaw = w->yaw;
     m.request_C = rotation2(w->yaw).transpose() * (w->p_W - in.p_WStanceAnkle.head<2>());
     m.requested = true;
-    m.following_length = m.request_C.x();
     m.free_step_length = m.request_C.x();  // a free walk after the plan grows from here
+    m.following_length = m.request_C.x();
+    m.following_width = std::abs(m.request_C.y());
+    if (const std::optional<FootstepTarget>& next = in.command.next_footstep_W) {
+      // The sideways DCM offset at touch-down is wanted for the step after.
+      // Along the step the learned touch-down loss assumes the next step is
+      // like this one (previewing its length and time fell more often).
+      const Eigen::Vector2d following_C = rotation2(w->yaw).transpose() * (next->p_W - w->p_W);
+      m.following_width = std::abs(following_C.y());
+    }
   } else if (f && (fresh || !m.requested || *f != m.request_C)) {
     // A request relative to the stance ankle is fixed in the world when the
     // step begins, in the frame of the heading the walk steers to (the
@@ -78,6 +87,7 @@ CapturePointBalance::Request CapturePointBalance::requested_step(const BalanceIn
     m.request_C = *f;
     m.requested = true;
     m.following_length = f->x();
+    m.following_width = std::abs(f->y());
     m.free_step_length = f->x();
   } else if (!f) {
     // Free walking: the step the steering's desired speed asks for, grown or shrunk gently.
@@ -91,8 +101,9 @@ CapturePointBalance::Request CapturePointBalance::requested_step(const BalanceIn
     m.request_W = in.p_WStanceAnkle.head<2>() + rotation2(m.request_yaw) * step;
     m.requested = false;
     m.following_length = m.free_step_length;
+    m.following_width = def_.step_width;
   }
-  return Request{m.request_W, m.request_yaw, m.requested, m.following_length};
+  return Request{m.request_W, m.request_yaw, m.requested, m.following_length, m.following_width};
 }
 
 // The stance this tick: its frame S, nominal CoP point u₀, the DCM, and the
@@ -160,13 +171,16 @@ CapturePointBalance::Stance CapturePointBalance::observe_stance(const BalanceInp
   return st;
 }
 
+double CapturePointBalance::planned_step_time(double length, double v_des) const {
+  return std::abs(length) / std::max(0.1, std::min(v_des, def_.plan_speed));
+}
+
 double CapturePointBalance::nominal_step_time(const BalanceInputs& in, const Request& req, double scheduled,
                                               const CapturePointMemory& m) const {
   // The speed schedule's, as a skill scales it; a requested step is timed to
   // be walked at the desired speed (at most the plan speed), or as it asks.
   double T = scheduled;
-  if (req.requested)
-    T = std::abs(m.request_C.x()) / std::max(0.1, std::min(in.v_des, def_.plan_speed));
+  if (req.requested) T = planned_step_time(m.request_C.x(), in.v_des);
   if (in.command.footstep_W && in.command.footstep_W->duration) T = *in.command.footstep_W->duration;
   return std::clamp(T, def_.step_time_min, def_.step_time_max);
 }
@@ -184,7 +198,7 @@ StepTimingProblem CapturePointBalance::timing_problem(const BalanceInputs& in, c
   // The offset wanted after the touch-down, and so before it: plus what the
   // touch-down takes, k·(L − L₀) along the step (longer steps lose more: the
   // problem is solved for u' = (1 + k, 1)·u) and a constant sideways.
-  const Eigen::Vector2d b_after(req.following_length / (p.tau_nom - 1.0), inward * def_.step_width / (1.0 + p.tau_nom));
+  const Eigen::Vector2d b_after(req.following_length / (p.tau_nom - 1.0), inward * req.following_width / (1.0 + p.tau_nom));
   const double excess_nom = p.u_nom.x() + st.bias.x() - def_.impact_length;  // the step's length past L₀
   const bool impact_modelled = req.requested || def_.impact_in_free_walk;
   const double k = impact_modelled && excess_nom > 0.0 ? m.impact_gain : 0.0;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <Eigen/Geometry>
+
 namespace soccerbiped {
 namespace {
 
@@ -34,17 +36,27 @@ std::optional<int> CommandSchedule::plan_index(const GaitStatus& gait, const Sch
   return i;
 }
 
+FootstepTarget CommandSchedule::plan_step_in_world(int i, const Eigen::Vector2d& from_W, Side stance,
+                                                  const ScheduleState& state) const {
+  const Scenario& s = *scenario_;
+  const auto turn_of = [&](int k) { return k < static_cast<int>(s.footstep_turns.size()) ? s.footstep_turns[k] : 0.0; };
+  double before = state.plan_heading;  // the stance foot's frame: the plan's heading after the steps before i
+  for (int k = 0; k < i; ++k) before += turn_of(k);
+  const double mid = before + 0.5 * turn_of(i);
+  // Plans give the width toward the swing side.
+  const double outward = stance == Side::kLeft ? -1.0 : 1.0;
+  const Eigen::Vector2d step(s.footstep_plan[i].x(), outward * s.footstep_plan[i].y());
+  return FootstepTarget{from_W + Eigen::Rotation2Dd(mid) * step, before + turn_of(i), std::nullopt};
+}
+
 void CommandSchedule::place_in_world(int i, const GaitStatus& gait, const ScheduleState& state, WalkCommand* c) const {
   const Scenario& s = *scenario_;
-  double before = state.plan_heading;  // the stance foot's frame: the plan's heading after the steps taken
-  for (int k = 0; k < i && k < static_cast<int>(s.footstep_turns.size()); ++k) before += s.footstep_turns[k];
-  const double turn = i < static_cast<int>(s.footstep_turns.size()) ? s.footstep_turns[i] : 0.0;
-  const double mid = before + 0.5 * turn;
-  const Eigen::Vector2d& step = *c->footstep_C;
-  const Eigen::Vector2d offset(std::cos(mid) * step.x() - std::sin(mid) * step.y(),
-                               std::sin(mid) * step.x() + std::cos(mid) * step.y());
-  c->footstep_W = FootstepTarget{gait.last_footstep_W.head<2>() + offset, before + turn, std::nullopt};
-  if (!s.footstep_turns.empty()) c->heading = before + turn;
+  c->footstep_W = plan_step_in_world(i, gait.last_footstep_W.head<2>(), gait.stance, state);
+  // The step after it, from where this one is asked to land: the walk aims
+  // the DCM at touch-down for it.
+  if (i + 1 < static_cast<int>(s.footstep_plan.size()))
+    c->next_footstep_W = plan_step_in_world(i + 1, c->footstep_W->p_W, other(gait.stance), state);
+  if (!s.footstep_turns.empty()) c->heading = c->footstep_W->yaw;
 }
 
 void CommandSchedule::begin_or_end_plan(double t, const GaitStatus& gait, ScheduleState& state) const {

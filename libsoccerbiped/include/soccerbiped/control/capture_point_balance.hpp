@@ -51,6 +51,8 @@ class CapturePointBalance final : public BalanceStrategy {
   struct Stance;
   Stance observe_stance(const BalanceInputs& in, CapturePointMemory& m) const;
   Request requested_step(const BalanceInputs& in, double T_nom, BalanceMemory& memory) const;
+  /// A plan step's time: walked at the desired speed, at most the plan speed [s].
+  double planned_step_time(double length, double v_des) const;
   double nominal_step_time(const BalanceInputs& in, const Request& req, double scheduled,
                            const CapturePointMemory& m) const;
   StepTimingProblem timing_problem(const BalanceInputs& in, const Stance& st, const Request& req, double T_nom,

@@ -69,6 +69,10 @@ struct WalkCommand {
   /// may change at any tick). The landing point moves from it only as far as
   /// balance needs and the walk file's step bounds allow.
   std::optional<FootstepTarget> footstep_W;
+  /// The step after footstep_W, if known (a preview of the plan): the
+  /// footstep walk sets the sideways DCM offset at touch-down for its width;
+  /// without it, it assumes the next step is as wide as this one.
+  std::optional<FootstepTarget> next_footstep_W;
   /// A touch for the current swing (the footstep walk; it is held for the step).
   std::optional<SwingTouch> swing_touch;
   /// Skill changes to the current swing (empty: plain walking).

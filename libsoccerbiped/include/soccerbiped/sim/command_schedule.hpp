@@ -9,7 +9,8 @@
 /// walker that enters or leaves a plan fast falls. After a turning plan the
 /// walk keeps the plan's last heading until a heading event comes.
 /// A plan step is given both relative to the stance ankle (footstep_C) and
-/// fixed in the world (footstep_W, from the ankle where it landed).
+/// fixed in the world (footstep_W, from the ankle where it landed), with the
+/// plan's next step as a preview (next_footstep_W).
 
 #include <optional>
 
@@ -41,6 +42,8 @@ class CommandSchedule {
  private:
   /// Plan step i in the world: from where the stance ankle landed, in the plan's frame.
   void place_in_world(int i, const GaitStatus& gait, const ScheduleState& state, WalkCommand* c) const;
+  /// Plan step i taken from a stance ankle at `from_W` [m] on side `stance`.
+  FootstepTarget plan_step_in_world(int i, const Eigen::Vector2d& from_W, Side stance, const ScheduleState& state) const;
   void begin_or_end_plan(double t, const GaitStatus& gait, ScheduleState& state) const;
   void pace_for_plan(double t, const ScheduleState& state, WalkCommand* c) const;
 
