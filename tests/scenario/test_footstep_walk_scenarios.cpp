@@ -16,11 +16,15 @@
 #include "soccerbiped/sim/report.hpp"
 #include "soccerbiped/sim/scenario.hpp"
 #include "soccerbiped/sim/scenario_run.hpp"
+#include "footstep_misses.hpp"
 #include "test_backends.hpp"
 
 using namespace soccerbiped;
 using soccerbiped::testing::backend_names;
 using soccerbiped::testing::backends;
+using soccerbiped::testing::footstep_misses;
+using soccerbiped::testing::largest;
+using soccerbiped::testing::median;
 
 namespace {
 
@@ -32,21 +36,6 @@ Scenario footstep_walk(const std::string& backend, double duration) {
   s.controller = capture_point_walk_controller(s.character);
   return s;
 }
-
-// Landing misses [m] of the requested footsteps, in plan order.
-std::vector<double> misses(const ScenarioReport& r) {
-  std::vector<double> e;
-  for (const Footstep& f : r.footsteps)
-    if (f.target_W) e.push_back((f.p_W - *f.target_W).head<2>().norm());
-  return e;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-double largest(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
 
 // A plan that first shortens the walk's step to stand-still length.
 void add_slow_down(Scenario* s) {
@@ -64,7 +53,7 @@ TEST_CASE("footstep walk: a 20-step plan of wandering lengths and widths lands w
                                  0.2 + 0.05 * std::cos(2.0 * M_PI * k / 7.0));
   const ScenarioReport r = run_scenario(s, backends());
   REQUIRE_FALSE(r.fell);
-  const std::vector<double> e = misses(r);
+  const std::vector<double> e = footstep_misses(r);
   REQUIRE(e.size() == 20);
   INFO("median " << median(e) << " m, largest " << largest(e) << " m");
   CHECK(median(e) <= 0.015);
@@ -94,7 +83,7 @@ TEST_CASE("footstep walk: backward steps of 0.2 m, sideways 0.4 m and a 180 degr
   if (!s.footstep_turns.empty()) s.footstep_turns.push_back(0.0);
   const ScenarioReport r = run_scenario(s, backends());
   REQUIRE_FALSE(r.fell);
-  const std::vector<double> e = misses(r);
+  const std::vector<double> e = footstep_misses(r);
   REQUIRE(e.size() == s.footstep_plan.size());
   INFO("largest miss " << largest(e) << " m, median " << median(e) << " m");
   CHECK(median(e) <= 0.015);

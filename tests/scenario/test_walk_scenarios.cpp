@@ -15,11 +15,14 @@
 #include "soccerbiped/sim/scenario.hpp"
 #include "soccerbiped/sim/report_json.hpp"
 #include "soccerbiped/sim/report.hpp"
+#include "footstep_misses.hpp"
 #include "test_backends.hpp"
 
 using namespace soccerbiped;
 using soccerbiped::testing::backend_names;
 using soccerbiped::testing::backends;
+using soccerbiped::testing::footstep_misses;
+using soccerbiped::testing::median;
 
 namespace {
 
@@ -35,19 +38,6 @@ double settle_time(const ScenarioReport& r, double t0, double target, double tol
   for (const WalkSample& s : r.samples)
     if (s.time >= t0 && std::abs(wrap_angle(s.heading - target)) < tolerance) return s.time - t0;
   return 1e9;
-}
-
-// Landing errors [m] of the requested footsteps, in request order.
-std::vector<double> footstep_errors(const ScenarioReport& r) {
-  std::vector<double> e;
-  for (const Footstep& f : r.footsteps)
-    if (f.target_W) e.push_back((f.p_W - *f.target_W).head<2>().norm());
-  return e;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
 }
 
 }  // namespace
@@ -124,7 +114,7 @@ TEST_CASE("requested footsteps of 0.2 to 0.55 m land within a few cm", "[scenari
   for (int k = 0; k < 20; ++k) s.footstep_plan.emplace_back(0.375 + 0.175 * std::sin(2.0 * M_PI * k / 20.0), 0.2);
   const ScenarioReport r = run_scenario(s, backends());
   REQUIRE_FALSE(r.fell);
-  const std::vector<double> e = footstep_errors(r);
+  const std::vector<double> e = footstep_misses(r);
   REQUIRE(e.size() == 20);
   INFO("median " << median(e) << " m, largest " << *std::max_element(e.begin(), e.end()) << " m");
   CHECK(median(e) < 0.03);
@@ -138,7 +128,7 @@ TEST_CASE("requested footsteps at the walk's own step land within 1.5 cm", "[sce
   s.footstep_plan.assign(20, Eigen::Vector2d(0.385, 0.2));
   const ScenarioReport r = run_scenario(s, backends());
   REQUIRE_FALSE(r.fell);
-  const std::vector<double> e = footstep_errors(r);
+  const std::vector<double> e = footstep_misses(r);
   REQUIRE(e.size() == 20);
   CHECK(*std::max_element(e.begin(), e.end()) < 0.015);
 }
