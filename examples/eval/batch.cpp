@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -217,6 +218,9 @@ TrialRecord run_trial(const BatchPlan& plan, const BackendRegistry& backends, co
   r.report = nlohmann::json::parse(result.report_json);
   r.details = std::move(result.details);
   r.replay = std::move(result.replay);
+  r.non_finite = std::move(result.non_finite);
+  for (const auto& [key, value] : r.metrics)
+    if (value && !std::isfinite(*value)) r.non_finite.push_back("/metrics/" + key);
   return r;
 }
 

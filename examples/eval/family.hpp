@@ -47,6 +47,7 @@ struct TrialResult {
   double sim_time = 0.0;         ///< summed over every run of the trial [s]
   double wall_time = 0.0;        ///< [s]
   std::string report_json;       ///< report_to_json of the run the trial shows
+  std::vector<std::string> non_finite;  ///< non_finite_numbers of that run's report
   nlohmann::json details;        ///< family-specific extras, or null
   std::string replay;            ///< a command that repeats that run, or empty
 };

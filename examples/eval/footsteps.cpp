@@ -101,6 +101,7 @@ TrialResult run_trial(const FootstepRanges& g, const TrialInput& in) {
   out.sim_time = r.sim_time;
   out.wall_time = r.wall_time;
   out.report_json = report_to_json(r);
+  out.non_finite = non_finite_numbers(r);
   // fmt's "{}" prints the shortest text that reads back as the same double.
   out.replay = fmt::format("soccerbiped-walk --backend {} --duration {} --seed {}", in.backend, g.duration, in.seed);
   if (!in.balance.empty()) out.replay += " --balance " + in.balance;

@@ -2,8 +2,10 @@
 // every engine, in parallel, with success tables (issue 7).
 //   soccerbiped-eval run --family walk-push --trials 40 --backend all --out runs.jsonl
 //   soccerbiped-eval merge shard0.jsonl shard1.jsonl --out all.jsonl
+//   soccerbiped-eval check soak/*.jsonl
 // Exit status: 0 every trial ran (whatever its outcome), 1 a trial could not
-// be run (its error is printed), 2 bad input.
+// be run (its error is printed) or, for check, a trial blew up or wrote a
+// non-finite number, 2 bad input.
 
 #include <sys/resource.h>
 
@@ -146,6 +148,21 @@ int merge_command(const std::vector<std::string>& inputs, const std::string& out
   return 0;
 }
 
+// The soak's verdict: 0 when no trial blew up or wrote a non-finite number.
+int check_command(const std::vector<std::string>& inputs) {
+  std::vector<TrialRecord> records;
+  for (const std::string& path : inputs)
+    for (TrialRecord& r : read_records(path)) records.push_back(std::move(r));
+  const Soundness s = soundness(records);
+  std::printf("%s", s.table.c_str());
+  for (const TrialRecord& r : records)
+    for (const std::string& where : r.non_finite)
+      std::fprintf(stderr, "soccerbiped-eval: %s trial %d on %s: non-finite number at %s\n", r.family.c_str(), r.trial,
+                   r.backend.c_str(), where.c_str());
+  if (s.trials == 0) throw DataError("check", "", "no trial records in the files given");
+  return s.blow_ups == 0 && s.non_finite == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -182,12 +199,18 @@ int main(int argc, char** argv) {
   merge->add_option("files", inputs, "JSON-lines files written by run --out")->required();
   merge->add_option("--out", merge_out, "write the merged, sorted JSON lines to FILE");
 
+  CLI::App* check = app.add_subcommand(
+      "check", "soundness of recorded trials: falls, blow-ups, non-finite numbers; exit 1 if any blew up or was non-finite");
+  std::vector<std::string> check_inputs;
+  check->add_option("files", check_inputs, "JSON-lines files written by run --out")->required();
+
   return examples::guarded_main(app, argc, argv, [&]() -> int {
     try {
       if (*run) {
         if (run->count("--duration")) o.duration = duration;
         return run_command(o);
       }
+      if (*check) return check_command(check_inputs);
       return merge_command(inputs, merge_out);
     } catch (const std::runtime_error& e) {
       if (dynamic_cast<const DataError*>(&e)) throw;  // bad input: exit 2

@@ -141,6 +141,7 @@ TrialResult run_trial(const BisectRanges& g, const TrialInput& in) {
   out.sim_time = b.sim_time();
   out.wall_time = b.wall_time();
   out.report_json = report_to_json(shown->last.report);
+  out.non_finite = non_finite_numbers(shown->last.report);
   out.replay = shown->last.replay;
   out.details = {{"probes", b.log()}};
   return out;

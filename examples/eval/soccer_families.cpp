@@ -93,6 +93,7 @@ TrialResult run_soccer(const std::string& family, ScenarioSkill skill, const Soc
   out.sim_time = r.sim_time;
   out.wall_time = r.wall_time;
   out.report_json = report_to_json(r);
+  out.non_finite = non_finite_numbers(r);
   out.replay = fmt::format("soccerbiped-{} --backend {} --duration {} --seed {} --ball {},{}{} {}",
                            skill == ScenarioSkill::kKick ? "kick" : "dribble", in.backend, duration, in.seed,
                            set.ball_W.x(), set.ball_W.y(),

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -76,6 +77,29 @@ std::string family_table(const FamilyDef& family, const std::vector<const TrialR
 }
 
 }  // namespace
+
+Soundness soundness(const std::vector<TrialRecord>& records) {
+  std::vector<std::pair<std::string, std::string>> order;  // (family, engine) as first met
+  std::map<std::pair<std::string, std::string>, Soundness> rows;
+  Soundness total;
+  for (const TrialRecord& r : records) {
+    const auto key = std::make_pair(r.family, r.backend);
+    if (!rows.count(key)) order.push_back(key);
+    for (Soundness* s : {&rows[key], &total}) {
+      ++s->trials;
+      s->falls += r.fell ? 1 : 0;
+      s->blow_ups += blew_up(r) ? 1 : 0;
+      s->non_finite += r.non_finite.empty() ? 0 : 1;
+    }
+  }
+  const auto row = [](const std::string& family, const std::string& engine, const Soundness& s) {
+    return fmt::format("| {} | {} | {} | {} | {} | {} |\n", family, engine, s.trials, s.falls, s.blow_ups, s.non_finite);
+  };
+  total.table = "| family | engine | trials | falls | blow-ups | non-finite |\n|---|---|---|---|---|---|\n";
+  for (const auto& key : order) total.table += row(key.first, key.second, rows[key]);
+  total.table += row("**all**", "", total);
+  return total;
+}
 
 std::string summary_tables(const std::vector<TrialRecord>& records) {
   for (const TrialRecord& r : records) find_family(r.family);  // throws for an unknown one

@@ -48,7 +48,8 @@ std::string to_json_line(const TrialRecord& r) {
                             {"real_time_factor", r.real_time_factor()},
                             {"report", r.report},
                             {"details", r.details},
-                            {"replay", r.replay}};
+                            {"replay", r.replay},
+                            {"non_finite", r.non_finite}};
   return j.dump();
 }
 
@@ -86,6 +87,8 @@ TrialRecord record_from_json_line(const std::string& line, const std::string& wh
   r.report = get<nlohmann::json>(j, "report", where);
   r.details = get<nlohmann::json>(j, "details", where);
   r.replay = get<std::string>(j, "replay", where);
+  // Added later: records written before it have none.
+  if (j.contains("non_finite")) r.non_finite = get<std::vector<std::string>>(j, "non_finite", where);
   return r;
 }
 

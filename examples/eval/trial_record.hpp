@@ -29,6 +29,9 @@ struct TrialRecord {
   nlohmann::json report;         ///< report_to_json of the run the trial shows
   nlohmann::json details;        ///< family-specific extras, or null
   std::string replay;            ///< a command that repeats `report`'s run, or empty
+  /// JSON pointers of the numbers (in the report, or "/metrics/<key>") that
+  /// were NaN or infinite; a sound trial has none.
+  std::vector<std::string> non_finite;
 
   double real_time_factor() const { return wall_time > 0 ? sim_time / wall_time : 0.0; }
 };

@@ -60,6 +60,7 @@ TrialResult run_trial(const WalkPushRanges& g, const TrialInput& in) {
   out.sim_time = r.sim_time;
   out.wall_time = r.wall_time;
   out.report_json = report_to_json(r);
+  out.non_finite = non_finite_numbers(r);
   out.replay = run.replay;
   return out;
 }

@@ -103,7 +103,9 @@ double ScenarioReport::mean_speed_along(double heading, double t0, double t1) co
   return (b->p_WCom - a->p_WCom).dot(dir) / (b->time - a->time);
 }
 
-std::string report_to_json(const ScenarioReport& r) {
+namespace {
+
+json report_tree(const ScenarioReport& r) {
   json j;
   j["schema"] = "soccerbiped.report/1";
   j["scenario"] = r.scenario;
@@ -126,7 +128,33 @@ std::string report_to_json(const ScenarioReport& r) {
   j["kick"] = kick_json(r.kick);
   j["task"] = task_json(r);
   j["warnings"] = r.warnings;
+  return j;
+}
+
+// Depth first, in document order: the JSON pointer of every number that is
+// NaN or infinite (JSON has no such numbers; dump() writes them as null).
+void collect_non_finite(const json& value, const std::string& path, std::vector<std::string>* out) {
+  if (value.is_number_float() && !std::isfinite(value.get<double>())) out->push_back(path.empty() ? "/" : path);
+  if (value.is_object())
+    for (auto it = value.begin(); it != value.end(); ++it) collect_non_finite(*it, path + "/" + it.key(), out);
+  if (value.is_array())
+    for (std::size_t i = 0; i < value.size(); ++i) collect_non_finite(value[i], path + "/" + std::to_string(i), out);
+}
+
+}  // namespace
+
+std::string report_to_json(const ScenarioReport& r) {
+  json j = report_tree(r);
+  // A null where a number belongs must not pass unexplained.
+  for (const std::string& where : non_finite_numbers(r))
+    j["warnings"].push_back("non-finite number at " + where + " (written as null)");
   return j.dump(2);
+}
+
+std::vector<std::string> non_finite_numbers(const ScenarioReport& r) {
+  std::vector<std::string> out;
+  collect_non_finite(report_tree(r), "", &out);
+  return out;
 }
 
 }  // namespace soccerbiped
