@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test command: installs dependencies, builds (Release), runs every ctest
-# test, then rebuilds the unit and contract suites with AddressSanitizer and
-# UndefinedBehaviorSanitizer and runs them too.
+# test, then rebuilds the unit and contract suites and the loader fuzz
+# harness with AddressSanitizer and UndefinedBehaviorSanitizer and runs them
+# too.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
@@ -13,6 +14,7 @@ ctest --test-dir "$root/build" --output-on-failure -j2
 
 cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DSOCCERBIPED_SANITIZE=address,undefined \
-  -DSOCCERBIPED_BUILD_EXAMPLES=OFF -DSOCCERBIPED_PACKAGE_TEST=OFF
-cmake --build "$root/build-asan" -j2 --target soccerbiped_unit_tests soccerbiped_contract_tests
-ctest --test-dir "$root/build-asan" -L "unit|contract" --output-on-failure -j2
+  -DSOCCERBIPED_PACKAGE_TEST=OFF
+cmake --build "$root/build-asan" -j2 --target soccerbiped_unit_tests soccerbiped_contract_tests \
+  soccerbiped_fuzz_loaders
+ctest --test-dir "$root/build-asan" -L "unit|contract|fuzz" --output-on-failure -j2

@@ -26,6 +26,7 @@ add_library(soccerbiped_core
   src/model/data_error.cpp
   src/model/heading.cpp
   src/model/json_reader.cpp
+  src/model/json_text.cpp
   src/model/kinematics.cpp
   src/model/leg_ik.cpp
   src/world/backend_registry.cpp

@@ -11,6 +11,7 @@ add_executable(soccerbiped_unit_tests
   unit/test_character_loader.cpp
   unit/test_curve_and_stable_pd.cpp
   unit/test_fel.cpp
+  unit/test_json_text.cpp
   unit/test_footstep_def.cpp
   unit/test_fall_detector.cpp
   unit/test_kinematics.cpp
@@ -173,7 +174,7 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
   sb_cli_test("eval: no subcommand" ${_e} 2 "A subcommand is required")
   sb_cli_test("eval: merge of a missing file" ${_e} 2 "/no/such/a.jsonl: cannot open file for reading"
     merge /no/such/a.jsonl)
-  sb_cli_test("eval: merge of a file that is not trial records" ${_e} 2 "bad_ranges.json:1: not valid JSON"
+  sb_cli_test("eval: merge of a file that is not trial records" ${_e} 2 "bad_ranges.json:1: malformed JSON at byte"
     merge ${CMAKE_CURRENT_SOURCE_DIR}/eval/bad_ranges.json)
 
   # ---- the evaluation tool: its parts, determinism, shards -----------------
@@ -248,5 +249,6 @@ if(TARGET soccerbiped-view)
 endif()
 if(SOCCERBIPED_BUILD_EXAMPLES)
   add_subdirectory(golden)
+  add_subdirectory(fuzz)  # the eval's ranges and records are among the loaders
 endif()
 add_subdirectory(benchmarks)

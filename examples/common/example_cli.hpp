@@ -83,8 +83,14 @@ void apply_soccer_options(const CommonOptions& c, const SoccerOptions& o, Scenar
 /// on stderr; returns the exit status (0 success, 1 failure).
 int finish(const CommonOptions& o, const ScenarioReport& report);
 
-/// Runs `body` and maps errors to exit statuses: a CLI11 parse error or a
-/// DataError prints its message and returns 2; --help returns 0.
+/// The exit statuses of every program: 0 success, 1 the run failed (a fall,
+/// no goal), 2 bad input, 3 an internal error (a bug: please report it).
+constexpr int kExitBadInput = 2;
+constexpr int kExitInternalError = 3;
+
+/// Parses the command line, runs `body` and maps every exception to an exit
+/// status with a message on stderr: a CLI11 parse error or a DataError → 2,
+/// any other exception → 3; --help returns 0.
 template <typename Body>
 int guarded_main(CLI::App& app, int argc, char** argv, Body body);
 

@@ -1,6 +1,6 @@
 // soccerbiped-dribble: Walk to the ball (even a rolling one) and dribble it into the goal.
 // Exit status: 0 goal scored (kick: or the open-field kick done) without a fall,
-// 1 the task failed, 2 bad input.
+// 1 the task failed, 2 bad input, 3 internal error (please report).
 
 #include "example_cli.hpp"
 #include "soccerbiped/sim/scenario_run.hpp"

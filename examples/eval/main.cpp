@@ -5,7 +5,7 @@
 //   soccerbiped-eval check soak/*.jsonl
 // Exit status: 0 every trial ran (whatever its outcome), 1 a trial could not
 // be run (its error is printed) or, for check, a trial blew up or wrote a
-// non-finite number, 2 bad input.
+// non-finite number, 2 bad input, 3 internal error (please report).
 
 #include <sys/resource.h>
 

@@ -9,6 +9,7 @@
 #include <fmt/ranges.h>
 
 #include "soccerbiped/model/data_error.hpp"
+#include "soccerbiped/model/json_text.hpp"
 
 namespace soccerbiped {
 extern const char* const kEvalRangesJson;  // generated from ranges.json
@@ -100,12 +101,7 @@ std::vector<double> RangesSection::numbers(const char* key, double min, double m
 }
 
 RangesFile RangesFile::parse(const std::string& text, const std::string& source) {
-  auto doc = std::make_shared<nlohmann::json>();
-  try {
-    *doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw DataError(source, "", fmt::format("not valid JSON ({})", e.what()));
-  }
+  auto doc = std::make_shared<nlohmann::json>(parse_json_text(text, source));
   if (!doc->is_object()) throw DataError(source, "", "expected a JSON object");
   const auto schema = doc->find("schema");
   if (schema == doc->end() || !schema->is_string() || schema->get<std::string>() != kSchema)

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "soccerbiped/model/data_error.hpp"
+#include "soccerbiped/model/json_text.hpp"
 
 namespace soccerbiped::eval {
 namespace {
@@ -54,12 +55,7 @@ std::string to_json_line(const TrialRecord& r) {
 }
 
 TrialRecord record_from_json_line(const std::string& line, const std::string& where) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(line);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw DataError(where, "", fmt::format("not valid JSON ({})", e.what()));
-  }
+  const nlohmann::json j = parse_json_text(line, where);
   const auto schema = j.is_object() ? j.find("schema") : j.end();
   if (!j.is_object() || schema == j.end() || !schema->is_string() || schema->get<std::string>() != kSchema)
     throw DataError(where, "/schema", fmt::format("not a trial record (expected schema \"{}\")", kSchema));

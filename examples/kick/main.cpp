@@ -1,6 +1,6 @@
 // soccerbiped-kick: Walk to the ball and kick it into the goal from a distance, or a commanded distance toward a target on an open field.
 // Exit status: 0 goal scored (kick: or the open-field kick done) without a fall,
-// 1 the task failed, 2 bad input.
+// 1 the task failed, 2 bad input, 3 internal error (please report).
 
 #include "example_cli.hpp"
 #include "soccerbiped/sim/scenario_run.hpp"

@@ -1,6 +1,6 @@
 // soccerbiped-view: watch a walk, dribble or kick live in an OpenGL window, or
 // render it headless (a screenshot, PNG frames), or replay a --trace file.
-// Exit status: 0 done, 1 no OpenGL display, 2 bad input.
+// Exit status: 0 done, 1 no OpenGL display, 2 bad input, 3 internal error (please report).
 
 #include <cmath>
 #include <cstdio>
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
   app.add_flag("--quit-at-end", view.quit_at_end, "window: close when the run (or replay) ends, printing the frame rate");
   app.footer(std::string("\n") + viewer::kViewerKeys +
              "Headless (--screenshot, --record) needs an X display too; on a machine without one use xvfb-run -a.\n"
-             "Exit status: 0 done, 1 no OpenGL display, 2 bad input.");
+             "Exit status: 0 done, 1 no OpenGL display, 2 bad input, 3 internal error (please report).");
 
   return examples::guarded_main(app, argc, argv, [&] {
     const std::vector<std::string> walk_only = {"--speed", "--heading", "--turn", "--speed-at", "--sideways-at"};

@@ -1,5 +1,5 @@
 // soccerbiped-walk: the SIMBICON walk with speed, heading, turns and pushes.
-// Exit status: 0 no fall, 1 fell, 2 bad input.
+// Exit status: 0 no fall, 1 fell, 2 bad input, 3 internal error (please report).
 
 #include "example_cli.hpp"
 #include "soccerbiped/sim/scenario_run.hpp"

@@ -108,7 +108,7 @@ TEST_CASE("ranges errors name the file, the JSON path and the reason") {
   short_run.duration = 3.0;
   CHECK_THROWS_WITH(configure_walk_push(ranges_with(kGoodWalkPush), short_run),
                     Equals("--duration: 3 s ends before the latest push does (3.1 s)"));
-  CHECK_THROWS_WITH(ranges_with(R"({"duration": 6,})"), StartsWith("r.json: not valid JSON ("));
+  CHECK_THROWS_WITH(ranges_with(R"({"duration": 6,})"), StartsWith("r.json: malformed JSON at byte"));
   CHECK_THROWS_WITH(RangesFile::parse(R"({"walk-push": {}})", "r.json"),
                     Equals("r.json: /schema: expected \"soccerbiped.eval-ranges/1\""));
   CHECK_THROWS_WITH(ranges_with(kGoodWalkPush).section("dribble"),
@@ -222,7 +222,7 @@ TEST_CASE("records survive a round trip through their JSON line") {
   CHECK(to_json_line(record_from_json_line(line, "x.jsonl:1")) == line);
   CHECK_THROWS_WITH(record_from_json_line("{\"schema\": 3}", "x.jsonl:4"),
                     Equals("x.jsonl:4: /schema: not a trial record (expected schema \"soccerbiped.eval-trial/1\")"));
-  CHECK_THROWS_WITH(record_from_json_line("{", "x.jsonl:5"), StartsWith("x.jsonl:5: not valid JSON"));
+  CHECK_THROWS_WITH(record_from_json_line("{", "x.jsonl:5"), StartsWith("x.jsonl:5: malformed JSON at byte"));
 }
 
 TEST_CASE("the summary table counts, bounds and takes medians") {

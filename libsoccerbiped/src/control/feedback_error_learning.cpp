@@ -69,7 +69,7 @@ std::string FeedbackErrorLearner::to_json() const {
 }
 
 void FeedbackErrorLearner::load_json(const std::string& text, const std::string& source) {
-  const nlohmann::json doc = detail::parse_json_text(text, source);
+  const nlohmann::json doc = parse_json_text(text, source);
   detail::ReadLog log;
   const detail::JsonNode root(doc, "", source, &log);
   if (root.at("schema").string() != "soccerbiped.fel/1") root.at("schema").fail("expected 'soccerbiped.fel/1'");

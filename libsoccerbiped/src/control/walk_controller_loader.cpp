@@ -334,7 +334,7 @@ WalkControllerDef parse_document(const nlohmann::json& doc, const std::string& s
 
 WalkControllerDef parse_walk_controller(const std::string& json_text, const std::string& source,
                                         const CharacterModel& model) {
-  return parse_document(detail::parse_json_text(json_text, source), source, model);
+  return parse_document(parse_json_text(json_text, source), source, model);
 }
 
 WalkControllerDef load_walk_controller_file(const std::string& path, const CharacterModel& model) {

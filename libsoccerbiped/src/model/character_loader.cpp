@@ -255,7 +255,7 @@ CharacterModel parse_document(const nlohmann::json& doc, const std::string& sour
 }  // namespace
 
 CharacterModel parse_character(const std::string& json_text, const std::string& source) {
-  return parse_document(detail::parse_json_text(json_text, source), source);
+  return parse_document(parse_json_text(json_text, source), source);
 }
 
 CharacterModel load_character_file(const std::string& path) {

@@ -1,6 +1,8 @@
 #include "model/json_reader.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <fstream>
 #include <sstream>
 
@@ -110,6 +112,11 @@ double JsonNode::non_negative() const {
 int JsonNode::integer() const {
   if (!value_->is_number_integer())
     fail(fmt::format("expected an integer, got {}", type_label(*value_)));
+  constexpr auto kMin = std::numeric_limits<int>::min();
+  constexpr auto kMax = std::numeric_limits<int>::max();
+  const bool fits = value_->is_number_unsigned() ? value_->get<std::uint64_t>() <= static_cast<std::uint64_t>(kMax)
+                                                 : value_->get<std::int64_t>() >= kMin && value_->get<std::int64_t>() <= kMax;
+  if (!fits) fail(fmt::format("integer {} outside [{}, {}]", value_->dump(), kMin, kMax));
   return value_->get<int>();
 }
 
@@ -132,14 +139,6 @@ Eigen::Vector3d JsonNode::unit_vec3() const {
   const Eigen::Vector3d v = vec3();
   if (v.norm() < 1e-9) fail("axis must be non-zero");
   return v.normalized();
-}
-
-nlohmann::json parse_json_text(const std::string& text, const std::string& source) {
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw DataError(source, "", fmt::format("malformed JSON at byte {}: {}", e.byte, e.what()));
-  }
 }
 
 std::string read_text_file(const std::string& path) {

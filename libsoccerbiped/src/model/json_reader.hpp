@@ -9,6 +9,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "soccerbiped/model/json_text.hpp"
+
 namespace soccerbiped::detail {
 
 /// The object members a loader read. A member it never read is a typo or a
@@ -61,8 +63,6 @@ class JsonNode {
   ReadLog* log_;
 };
 
-/// Parses text; malformed JSON fails with the parser's position.
-nlohmann::json parse_json_text(const std::string& text, const std::string& source);
 /// Reads a whole file; fails with DataError(source = path) if unreadable.
 std::string read_text_file(const std::string& path);
 /// The file name part of a path (what errors name).

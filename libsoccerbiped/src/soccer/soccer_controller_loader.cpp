@@ -220,7 +220,7 @@ const char* leg_name(KickLeg leg) {
 
 SoccerControllerDef parse_soccer_controller(const std::string& json_text, const std::string& source,
                                             std::vector<std::string>* missing) {
-  const nlohmann::json doc = detail::parse_json_text(json_text, source);
+  const nlohmann::json doc = parse_json_text(json_text, source);
   detail::ReadLog log;
   const JsonNode root(doc, "", source, &log);
   root.require_object();
