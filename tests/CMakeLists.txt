@@ -102,6 +102,12 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
   sb_cli_test("walk: NaN speed" ${_w} 2 "--speed: must be a finite number" --speed nan --duration 1)
   sb_cli_test("walk: negative duration" ${_w} 2 "--duration: must be > 0" --duration -3)
   sb_cli_test("walk: zero dt" ${_w} 2 "--dt: must be > 0" --dt 0)
+  sb_cli_test("walk: a duration no run needs" ${_w} 2 "--duration: must be <= 1000000 s, got 1e\\+308" --duration 1e308)
+  sb_cli_test("walk: a number past double's range in a character file" ${_w} 2
+    "character--number-overflow-terminate.json: number out of range"
+    --character ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/character--number-overflow-terminate.json)
+  sb_cli_test("walk: a key twice in a controller file" ${_w} 2
+    "walk_duplicate_key.json: /schema: duplicate key 'schema'" --controller ${CMAKE_CURRENT_SOURCE_DIR}/cli/walk_duplicate_key.json)
   sb_cli_test("walk: dt too fine to finish" ${_w} 2 "--dt: 1e-09 s is finer than any use needs" --dt 1e-9)
   sb_cli_test("walk: unknown backend" ${_w} 2 "unknown backend \\(built: " --backend physx)
   sb_cli_test("walk: malformed push" ${_w} 2 "--push: 10,abc: 'abc' is not a number" --push 10,abc)
@@ -247,6 +253,29 @@ if(TARGET soccerbiped-view)
   endif()
 
 endif()
+# ---- hostile values for every option of every program ---------------------
+if(SOCCERBIPED_BUILD_EXAMPLES AND Python3_FOUND)
+  set(_sb_programs walk=$<TARGET_FILE:soccerbiped-walk> kick=$<TARGET_FILE:soccerbiped-kick>
+    dribble=$<TARGET_FILE:soccerbiped-dribble> eval=$<TARGET_FILE:soccerbiped-eval>)
+  set(_sb_display)
+  if(TARGET soccerbiped-view)
+    list(APPEND _sb_programs view=$<TARGET_FILE:soccerbiped-view>)
+    find_program(SB_XVFB_RUN xvfb-run)
+    if(SB_XVFB_RUN)
+      set(_sb_display ${SB_XVFB_RUN} -a)  # one display for every run: the viewer renders what it accepts
+    endif()
+  endif()
+  add_test(NAME "cli: hostile values for every option of every program end in exit 0, 1 or 2"
+    COMMAND ${_sb_display} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/fuzz_options.py --seed 1 --values 8
+      ${_sb_programs})
+  add_test(NAME "cli: the option fuzzer fails on a program that exits 3"
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=${Python3_EXECUTABLE}
+      "-DARGS=${CMAKE_CURRENT_SOURCE_DIR}/cli/fuzz_options.py|--values|2|walk=${CMAKE_CURRENT_SOURCE_DIR}/cli/fixture_internal_error.sh"
+      -DSTATUS=1 "-DPATTERN=FAIL .*--speed.* exit 3: fixture: internal error" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.cmake)
+  set_tests_properties("cli: hostile values for every option of every program end in exit 0, 1 or 2"
+    "cli: the option fuzzer fails on a program that exits 3" PROPERTIES LABELS cli TIMEOUT 900)
+endif()
+
 if(SOCCERBIPED_BUILD_EXAMPLES)
   add_subdirectory(golden)
   add_subdirectory(fuzz)  # the eval's ranges and records are among the loaders

@@ -47,6 +47,8 @@ void apply_common_options(const CommonOptions& o, Scenario* s) {
                     fmt::format("unknown backend (built: {})", fmt::join(builtin_backends().names(), ", ")));
   s->backend = o.backend;
   s->duration = require_positive(o.duration, "--duration");
+  if (s->duration > kMaxScenarioDuration)
+    throw DataError("--duration", "", fmt::format("must be <= {} s, got {}", kMaxScenarioDuration, s->duration));
   s->dt = require_positive(o.dt, "--dt");
   if (s->dt > 0.01) throw DataError("--dt", "", fmt::format("{} s is too coarse for this character; use <= 0.01", s->dt));
   // Finer steps change nothing measurable and make a run take days.

@@ -76,6 +76,8 @@ int run_command(const RunOptions& o) {
   plan.shard = parse_shard(o.shard);
   RunSettings settings;
   if (o.duration) settings.duration = require_positive(*o.duration, "--duration");
+  if (o.duration && *o.duration > kMaxScenarioDuration)
+    throw DataError("--duration", "", fmt::format("must be <= {} s, got {}", kMaxScenarioDuration, *o.duration));
   const RangesFile ranges = o.ranges_path.empty() ? RangesFile::builtin() : RangesFile::load(o.ranges_path);
   std::vector<std::string> known;
   for (const FamilyDef& f : families()) known.push_back(f.name);

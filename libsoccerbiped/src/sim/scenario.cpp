@@ -38,8 +38,12 @@ void validate_footstep_plan(const Scenario& s) {
 
 void validate_scenario(const Scenario& s) {
   if (!(s.dt > 0) || !std::isfinite(s.dt)) throw DataError("scenario", "dt", fmt::format("must be > 0, got {}", s.dt));
+  if (s.dt < kMinScenarioDt)
+    throw DataError("scenario", "dt", fmt::format("must be >= {} s, got {}", kMinScenarioDt, s.dt));
   if (!(s.duration > 0) || !std::isfinite(s.duration))
     throw DataError("scenario", "duration", fmt::format("must be > 0, got {}", s.duration));
+  if (s.duration > kMaxScenarioDuration)
+    throw DataError("scenario", "duration", fmt::format("must be <= {} s, got {}", kMaxScenarioDuration, s.duration));
   for (std::size_t i = 0; i < s.pushes.size(); ++i) {
     const Push& p = s.pushes[i];
     if (!std::isfinite(p.start) || p.start < 0 || !(p.duration > 0) || !std::isfinite(p.duration) ||

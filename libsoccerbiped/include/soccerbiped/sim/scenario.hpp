@@ -28,7 +28,10 @@ struct Push {
   Eigen::Vector3d force_W = Eigen::Vector3d::Zero();
 };
 
-/// From `time` [s] on, walk with this heading [rad] / speed [m/s].
+/// A run's longest simulated time [s] (11.6 days) and its finest step [s]:
+/// past these no use is served and the step count leaves every integer type.
+constexpr double kMaxScenarioDuration = 1e6;
+constexpr double kMinScenarioDt = 1e-6;
 /// The commands a scenario accepts: forward speed in [0, kMaxWalkSpeed] and
 /// sideways speed within ±kMaxLateralSpeed [m/s]. Beyond them no walk
 /// controller of this character keeps its feet; the run would only fall.
@@ -47,6 +50,7 @@ constexpr double kMinFootstepLength = -0.3, kMaxFootstepLength = 0.8;
 constexpr double kMinFootstepWidth = 0.05, kMaxFootstepWidth = 0.5;
 constexpr double kMaxFootstepTurn = 0.8;
 
+/// From `time` [s] on, walk with this heading [rad] / speed [m/s].
 struct HeadingEvent { double time = 0.0; double heading = 0.0; };
 struct SpeedEvent { double time = 0.0; double speed = 0.0; };
 struct LateralEvent { double time = 0.0; double lateral_speed = 0.0; };
