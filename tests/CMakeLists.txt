@@ -183,6 +183,11 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
   sb_cli_test("eval: merge of a file that is not trial records" ${_e} 2 "bad_ranges.json:1: malformed JSON at byte"
     merge ${CMAKE_CURRENT_SOURCE_DIR}/eval/bad_ranges.json)
 
+  # The programs' exception-to-exit-status mapping.
+  add_executable(soccerbiped_program_tests cli/test_guarded_main.cpp)
+  target_link_libraries(soccerbiped_program_tests PRIVATE soccerbiped_test_main soccerbiped_example_common)
+  catch_discover_tests(soccerbiped_program_tests TEST_PREFIX "cli: " PROPERTIES LABELS cli)
+
   # ---- the evaluation tool: its parts, determinism, shards -----------------
   add_executable(soccerbiped_eval_tests eval/test_eval.cpp)
   target_link_libraries(soccerbiped_eval_tests PRIVATE soccerbiped_test_main soccerbiped_eval
