@@ -6,6 +6,11 @@ add_executable(soccerbiped_fuzz_loaders fuzz_loaders.cpp json_mutator.cpp ../sup
 target_include_directories(soccerbiped_fuzz_loaders PRIVATE ../support)
 target_link_libraries(soccerbiped_fuzz_loaders PRIVATE soccerbiped_eval SoccerBiped::core CLI11::CLI11
   nlohmann_json::nlohmann_json)
+if(TARGET soccerbiped_viewer_files)  # the viewer's --replay trace reader, when the viewer is built
+  target_link_libraries(soccerbiped_fuzz_loaders PRIVATE soccerbiped_viewer_files)
+  target_include_directories(soccerbiped_fuzz_loaders PRIVATE ${PROJECT_SOURCE_DIR}/examples/viewer)
+  target_compile_definitions(soccerbiped_fuzz_loaders PRIVATE SB_FUZZ_TRACE)
+endif()
 
 add_test(NAME "fuzz: 20000 mutated data files into every loader, each accepted or refused with a DataError"
   COMMAND soccerbiped_fuzz_loaders --inputs 20000 --seed 1 --corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus

@@ -1,5 +1,5 @@
-// soccerbiped_fuzz_loaders: feeds every loader of the library mutated copies
-// of the shipped files and demands that each input be either accepted or
+// soccerbiped_fuzz_loaders: feeds every loader of the library (and the
+// viewer's trace reader) mutated copies of the shipped files and demands that each input be either accepted or
 // refused with a DataError: any other exception fails, and under ASan + UBSan
 // so does any memory error or undefined behaviour (the input is then saved
 // first, to become part of the regression corpus).
@@ -20,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 
 #if defined(__SANITIZE_ADDRESS__) && __has_include(<sanitizer/common_interface_defs.h>)
@@ -27,6 +29,9 @@
 #define SB_FUZZ_DEATH_CALLBACK 1
 #endif
 
+#ifdef SB_FUZZ_TRACE
+#include "trace_replay.hpp"
+#endif
 #include "families.hpp"
 #include "json_mutator.hpp"
 #include "ranges.hpp"
@@ -35,6 +40,7 @@
 #include "soccerbiped/control/walk_controller_loader.hpp"
 #include "soccerbiped/model/character_loader.hpp"
 #include "soccerbiped/model/data_error.hpp"
+#include "soccerbiped/sim/trace_writer.hpp"
 #include "soccerbiped/soccer/soccer_controller_loader.hpp"
 #include "state_builder.hpp"
 #include "trial_record.hpp"
@@ -88,6 +94,30 @@ std::string record_seed() {
   return eval::to_json_line(r);
 }
 
+// A --trace CSV of a standing biped (no engine here), read back as text.
+std::string trace_seed(const fs::path& path) {
+  const CharacterModel& model = default_character();
+  const WalkController walk(model, default_walk_controller(model), kDt);
+  {
+    TraceWriter trace(path.string(), model, walk.legs());
+    GaitStatus gait;
+    for (int i = 0; i < 30; ++i) {
+      const CharacterState state = testing::StateBuilder(model).time(0.005 * i).shift({0.01 * i, 0, 0}).build();
+      gait.phase = i / 30.0;
+      trace.write(0.005 * i, state, gait, nullptr, nullptr);
+    }
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Where the trace target writes each input for read_trace, which takes a path.
+fs::path scratch_trace() {
+  return fs::temp_directory_path() / ("sb-fuzz-trace-" + std::to_string(::getpid()) + ".csv");
+}
+
 std::vector<Target> targets() {
   const CharacterModel& biped = default_character();
   const CharacterModel& human_feet = human_feet_character();
@@ -116,6 +146,14 @@ std::vector<Target> targets() {
                  }});
   out.push_back({"trial-record", {record_seed()},
                  [](const std::string& text) { eval::record_from_json_line(text, "fuzz.jsonl:1"); }});
+#ifdef SB_FUZZ_TRACE
+  out.push_back({"trace", {trace_seed(scratch_trace())}, [](const std::string& text) {
+                   const fs::path path = scratch_trace();
+                   std::ofstream(path, std::ios::binary) << text;
+                   const viewer::Trace trace = viewer::read_trace(path.string());
+                   trace.at(trace.end_time() / 2);
+                 }});
+#endif
   return out;
 }
 
