@@ -106,6 +106,12 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
   sb_cli_test("walk: a number past double's range in a character file" ${_w} 2
     "character--number-overflow-terminate.json: number out of range"
     --character ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/character--number-overflow-terminate.json)
+  sb_cli_test("walk: a report that cannot be written (full disk)" ${_w} 2
+    "--report: /dev/full: could not write the report" --duration 0.2 --report /dev/full)
+  sb_cli_test("walk: a trace that cannot be written (full disk)" ${_w} 2
+    "--trace: /dev/full: could not write the trace" --duration 0.2 --trace /dev/full)
+  sb_cli_test("walk: a directory for a character file" ${_w} 2 "is a directory, not a file"
+    --character ${CMAKE_CURRENT_SOURCE_DIR})
   sb_cli_test("walk: a key twice in a controller file" ${_w} 2
     "walk_duplicate_key.json: /schema: duplicate key 'schema'" --controller ${CMAKE_CURRENT_SOURCE_DIR}/cli/walk_duplicate_key.json)
   sb_cli_test("walk: dt too fine to finish" ${_w} 2 "--dt: 1e-09 s is finer than any use needs" --dt 1e-9)

@@ -230,9 +230,12 @@ int finish(const CommonOptions& o, const ScenarioReport& r) {
   const std::string json = report_to_json(r);
   if (o.report == "-") {
     std::printf("%s\n", json.c_str());
+    if (std::fflush(stdout) != 0) throw DataError("--report", "-", "could not write to standard output");
   } else if (!o.report.empty()) {
     std::ofstream out(o.report);
     out << json << "\n";
+    out.flush();
+    if (!out) throw DataError("--report", o.report, "could not write the report (disk full?)");
   }
   std::fprintf(stderr, "%s on %s: %.1f s simulated in %.1f s (%.1fx real time), %d steps, %.2f m at %.2f m/s: %s%s\n",
                r.scenario.c_str(), r.backend.c_str(), r.sim_time, r.wall_time, r.real_time_factor, r.steps_taken,

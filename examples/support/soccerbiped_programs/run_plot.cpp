@@ -102,6 +102,8 @@ void write_run_plot(const ScenarioReport& report, const std::string& path) {
   std::ofstream out(path);
   if (!out) throw DataError("--svg", path, "cannot open file for writing");
   out << run_plot_svg(report);
+  out.flush();
+  if (!out) throw DataError("--svg", path, "could not write the plot (disk full?)");
 }
 
 }  // namespace soccerbiped

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -142,16 +143,20 @@ Eigen::Vector3d JsonNode::unit_vec3() const {
 }
 
 std::string read_text_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw DataError(path, "", "is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DataError(path, "", "cannot open file for reading");
   std::ostringstream ss;
   ss << in.rdbuf();
+  if (in.bad()) throw DataError(path, "", "could not read the file");
   return ss.str();
 }
 
 std::string file_label(const std::string& path) {
   const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
+  if (slash == std::string::npos || slash + 1 == path.size()) return path;  // "x.json", or a directory's "a/"
+  return path.substr(slash + 1);
 }
 
 }  // namespace soccerbiped::detail

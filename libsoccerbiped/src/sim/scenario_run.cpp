@@ -229,6 +229,12 @@ void ScenarioRun::save_fel(const std::string& path) const {
   std::ofstream out(path);
   if (!out) throw DataError("--fel-save", path, "cannot open file for writing");
   out << walk_.fel.learner.to_json() << "\n";
+  out.flush();
+  if (!out) throw DataError("--fel-save", path, "could not write the tables (disk full?)");
+}
+
+void ScenarioRun::flush_trace() {
+  if (trace_) trace_->flush();
 }
 
 ScenarioReport ScenarioRun::report() const {
@@ -325,6 +331,7 @@ bool ScenarioRun::task_succeeded(const ScenarioReport& r) const {
 ScenarioReport run_scenario(const Scenario& scenario, const BackendRegistry& backends) {
   ScenarioRun run(scenario, backends);
   while (!run.finished()) run.step();
+  run.flush_trace();
   if (!scenario.fel_save_path.empty()) run.save_fel(scenario.fel_save_path);
   return run.report();
 }

@@ -8,7 +8,7 @@
 namespace soccerbiped {
 
 TraceWriter::TraceWriter(const std::string& path, const CharacterModel& model, const LegJoints& legs)
-    : out_(path), root_(model.root), legs_(legs) {
+    : path_(path), out_(path), root_(model.root), legs_(legs) {
   if (!out_) throw DataError("--trace", path, "cannot open file for writing");
   out_ << "time,com_x,com_y,com_z,vcom_x,vcom_y,vcom_z,heading,heading_ref,stance,phase,pelvis_z,"
           "grf_left_z,grf_right_z,ball_x,ball_y,ball_z,task,lankle_x,lankle_y,lankle_z,rankle_x,rankle_y,rankle_z,"
@@ -37,6 +37,12 @@ void TraceWriter::write(double now, const CharacterState& state, const GaitStatu
   else
     out_ << ",,,";
   out_ << "\n";
+  if (!out_) throw DataError("--trace", path_, "could not write the trace (disk full?)");
+}
+
+void TraceWriter::flush() {
+  out_.flush();
+  if (!out_) throw DataError("--trace", path_, "could not write the trace (disk full?)");
 }
 
 }  // namespace soccerbiped

@@ -48,6 +48,8 @@ class ScenarioRun {
   ScenarioReport report() const;
   /// Writes the learned FEL tables (JSON); throws DataError ("--fel-save") if it cannot.
   void save_fel(const std::string& path) const;
+  /// Writes out the trace, if one is kept; throws DataError ("--trace") if it cannot.
+  void flush_trace();
 
   // Live access, e.g. for a viewer.
   double time() const;

@@ -20,11 +20,15 @@ class TraceWriter {
   /// Opens `path` and writes the header; throws DataError ("--trace") if it cannot.
   TraceWriter(const std::string& path, const CharacterModel& model, const LegJoints& legs);
 
-  /// One row; `ball` and `task` may be null.
+  /// One row; `ball` and `task` may be null. Throws DataError ("--trace")
+  /// once a write has failed (a full disk, say).
   void write(double now, const CharacterState& state, const GaitStatus& gait, const BallState* ball,
              const SoccerTask* task);
+  /// Writes out what is buffered; throws DataError ("--trace") if that fails.
+  void flush();
 
  private:
+  std::string path_;
   std::ofstream out_;
   int root_;
   LegJoints legs_;
