@@ -2,12 +2,14 @@
 // the documented restitution and rolling resistance.
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <vector>
 
 #include <catch2/catch.hpp>
 
 #include "soccerbiped/model/ball.hpp"
+#include "soccerbiped/world/engine_error.hpp"
 #include "test_backends.hpp"
 
 using namespace soccerbiped;
@@ -213,4 +215,30 @@ TEST_CASE("a ball sliding with sidespin curves the same whatever its heading in 
       CHECK(ra.x() == Approx(rb.x()).epsilon(0.02));
       CHECK(ra.y() == Approx(rb.y()).margin(0.06));
     }
+}
+
+TEST_CASE("a state that has left the numbers never ends the process: step returns or throws EngineError") {
+  for (const std::string& backend : backend_names()) {
+    DYNAMIC_SECTION(backend) {
+      auto world = backends().create(backend);
+      BallParams params;
+      BallState s0;
+      s0.p_WBl = Eigen::Vector3d(0, 0, params.radius);
+      s0.v_WBl = Eigen::Vector3d(std::nan(""), 0, 0);
+      s0.w_WBl = Eigen::Vector3d(0, std::numeric_limits<double>::infinity(), 0);
+      const BallId ball = world->add_ball(params, s0);
+      int engine_errors = 0;
+      for (int i = 0; i < 20 && engine_errors == 0; ++i) {
+        try {
+          world->step(kDt);
+        } catch (const EngineError&) {
+          ++engine_errors;  // the world is unusable now: stop stepping it
+        }
+      }
+      // Reaching here is the point (ODE used to abort the process); the
+      // backend says what happened either way.
+      if (engine_errors == 0) CHECK_FALSE(world->ball_state(ball).v_WBl.allFinite());
+      else CHECK(engine_errors == 1);
+    }
+  }
 }

@@ -91,7 +91,18 @@ TEST_CASE("bad character data names file, path and reason") {
   SECTION("negative mass") {
     auto doc = biped_doc();
     doc["bodies"][4]["mass"] = -1.5;
-    CHECK_THAT(error_for(doc), Equals("biped90.json: /bodies/4/mass: must be > 0, got -1.5"));
+    CHECK_THAT(error_for(doc), Equals("biped90.json: /bodies/4/mass: must be in [0.0001, 100000] kg, got -1.5"));
+  }
+  SECTION("a mass, inertia or shape no engine simulates stably (ODE aborted on a 1e-300 kg pelvis)") {
+    auto doc = biped_doc();
+    doc["bodies"][0]["mass"] = 1e-300;
+    CHECK_THAT(error_for(doc), Equals("biped90.json: /bodies/0/mass: must be in [0.0001, 100000] kg, got 1e-300"));
+    doc = biped_doc();
+    doc["bodies"][1]["inertia"][2] = 1e7;
+    CHECK_THAT(error_for(doc), StartsWith("biped90.json: /bodies/1/inertia/2: must be in [1e-10, 100000] kg·m², got"));
+    doc = biped_doc();
+    doc["bodies"][2]["shapes"][0]["radius"] = 50.0;
+    CHECK_THAT(error_for(doc), StartsWith("biped90.json: /bodies/2/shapes/0/radius: must be in [0.0001, 10] m"));
   }
   SECTION("unknown joint type") {
     auto doc = biped_doc();

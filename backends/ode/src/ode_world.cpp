@@ -20,6 +20,7 @@
 #include "soccerbiped/model/data_error.hpp"
 #include "soccerbiped/model/kinematics.hpp"
 #include "soccerbiped/world/contact_rules.hpp"
+#include "soccerbiped/world/engine_error.hpp"
 
 namespace soccerbiped::ode {
 namespace {
@@ -53,11 +54,21 @@ void ode_message(int errnum, const char* msg, va_list ap) {
   std::fputc('\n', stderr);
 }
 
+// ODE's error and debug handlers must not return (ODE aborts if they do):
+// the run ends as a blown-up simulation instead of the process.
+[[noreturn]] void ode_fatal(int errnum, const char* msg, va_list ap) {
+  char text[512];
+  std::vsnprintf(text, sizeof text, msg, ap);
+  throw EngineError(fmt::format("ODE internal error {}: {}", errnum, text));
+}
+
 void init_ode_once() {
   static std::once_flag flag;
   std::call_once(flag, [] {
     dInitODE2(0);
     dSetMessageHandler(&ode_message);
+    dSetErrorHandler(&ode_fatal);
+    dSetDebugHandler(&ode_fatal);
   });
   dAllocateODEDataForThread(dAllocateMaskAll);
 }

@@ -21,24 +21,39 @@ using detail::JsonNode;
 
 constexpr const char* kSchema = "soccerbiped.character/1";
 
+// What a rigid body of a character may be: from 0.1 g to 100 t, shapes from
+// 0.1 mm to 10 m. Beyond these no engine keeps a stable simulation at the
+// library's steps, and such a number is a slip (grams for kilograms, say).
+constexpr double kMinMass = 1e-4, kMaxMass = 1e5;            // [kg]
+constexpr double kMinInertia = 1e-10, kMaxInertia = 1e5;     // [kg·m²]
+constexpr double kMinRadius = 1e-4, kMaxRadius = 10.0;       // [m]
+constexpr double kMaxShapeOffset = 10.0;                     // |coordinate| in the body frame [m]
+
+Eigen::Vector3d shape_point(const JsonNode& node) {
+  const Eigen::Vector3d p = node.vec3();
+  if (p.cwiseAbs().maxCoeff() > kMaxShapeOffset)
+    node.fail(fmt::format("a coordinate beyond ±{} m of the body frame", kMaxShapeOffset));
+  return p;
+}
+
 Shape read_shape(const JsonNode& node) {
   Shape s;
   const std::string type = node.at("type").string();
   if (type == "sphere") {
     s.type = Shape::Type::kSphere;
-    s.center_B = node.at("center").vec3();
-    s.radius = node.at("radius").positive();
+    s.center_B = shape_point(node.at("center"));
+    s.radius = node.at("radius").within(kMinRadius, kMaxRadius, "m");
   } else if (type == "capsule") {
     s.type = Shape::Type::kCapsule;
-    s.from_B = node.at("from").vec3();
-    s.to_B = node.at("to").vec3();
-    s.radius = node.at("radius").positive();
+    s.from_B = shape_point(node.at("from"));
+    s.to_B = shape_point(node.at("to"));
+    s.radius = node.at("radius").within(kMinRadius, kMaxRadius, "m");
     if ((s.to_B - s.from_B).norm() < 1e-9) node.at("to").fail("capsule end points coincide");
     s.center_B = 0.5 * (s.from_B + s.to_B);
   } else if (type == "box") {
     s.type = Shape::Type::kBox;
-    const Eigen::Vector3d lo = node.at("min").vec3();
-    const Eigen::Vector3d hi = node.at("max").vec3();
+    const Eigen::Vector3d lo = shape_point(node.at("min"));
+    const Eigen::Vector3d hi = shape_point(node.at("max"));
     for (int k = 0; k < 3; ++k)
       if (!(lo[k] < hi[k]))
         node.at("max").fail(fmt::format("axis {}: min {} >= max {}", k, lo[k], hi[k]));
@@ -54,10 +69,10 @@ BodyDef read_body(const JsonNode& node) {
   BodyDef b;
   b.name = node.at("name").string();
   if (b.name.empty()) node.at("name").fail("must not be empty");
-  b.mass = node.at("mass").positive();
+  b.mass = node.at("mass").within(kMinMass, kMaxMass, "kg");
   const JsonNode inertia = node.at("inertia");
   inertia.array_size(3);
-  for (std::size_t k = 0; k < 3; ++k) b.inertia_B[k] = inertia.at(k).positive();
+  for (std::size_t k = 0; k < 3; ++k) b.inertia_B[k] = inertia.at(k).within(kMinInertia, kMaxInertia, "kg·m²");
   for (int k = 0; k < 3; ++k) {
     // Principal moments of a real body satisfy the triangle inequality.
     const double others = b.inertia_B[(k + 1) % 3] + b.inertia_B[(k + 2) % 3];

@@ -110,6 +110,12 @@ double JsonNode::non_negative() const {
   return x;
 }
 
+double JsonNode::within(double lo, double hi, const char* unit) const {
+  const double x = number();
+  if (!(x >= lo && x <= hi)) fail(fmt::format("must be in [{}, {}] {}, got {}", lo, hi, unit, x));
+  return x;
+}
+
 int JsonNode::integer() const {
   if (!value_->is_number_integer())
     fail(fmt::format("expected an integer, got {}", type_label(*value_)));

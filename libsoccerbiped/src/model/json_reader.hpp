@@ -50,6 +50,7 @@ class JsonNode {
   double number() const;           // finite number
   double positive() const;         // finite, > 0
   double non_negative() const;     // finite, ≥ 0
+  double within(double lo, double hi, const char* unit) const;  // finite, in [lo, hi]
   int integer() const;
   bool boolean() const;
   std::string string() const;

@@ -13,6 +13,7 @@
 #include "soccerbiped/model/heading.hpp"
 #include "soccerbiped/sim/fall_detector.hpp"
 #include "soccerbiped/soccer/soccer_controller_loader.hpp"
+#include "soccerbiped/world/engine_error.hpp"
 
 namespace soccerbiped {
 namespace {
@@ -159,7 +160,12 @@ void ScenarioRun::step() {
   controller_->compute(state_, command, walk_, tau_.data());
   world_->add_joint_torques(character_, tau_.data(), static_cast<int>(tau_.size()));
   apply_pushes(t);
-  world_->step(sc_.dt);
+  try {
+    world_->step(sc_.dt);
+  } catch (const EngineError& e) {
+    end_as_blown_up(t + sc_.dt, fmt::format("the physics engine stopped ({})", e.what()));
+    return;
+  }
   world_->read_character_state(character_, &state_);
   ++tick_;
   const double now = world_->time();
@@ -193,16 +199,21 @@ void ScenarioRun::record(double t, double now, const BallState* ball) {
   if (trace_ && tick_ % trace_every_ == 0) trace_->write(now, state_, status, ball, task_ ? &*task_ : nullptr);
 }
 
+void ScenarioRun::end_as_blown_up(double now, const std::string& what) {
+  const DataError error("simulation", fmt::format("t = {:.4f} s", now),
+                        what + "; a character, push, gain or time step far out of range?");
+  if (sc_.blow_up_is_error) throw error;
+  simulation_error_ = error.what();
+  finished_ = true;
+  wall_at_finish_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+}
+
 void ScenarioRun::check_end(double now, const BallState* ball) {
   // A blown-up engine state is not an outcome: say so instead of reporting a fall.
   const FallCheck fall = check_fall(model_, state_);
   if (const std::optional<std::string> blown = termination_->blow_up(model_, state_, fall, ball)) {
-    const DataError error("simulation", fmt::format("t = {:.4f} s", now),
-                          fmt::format("the physics blew up: {}; a push, gain or time step far out of range?", *blown));
-    if (sc_.blow_up_is_error) throw error;
-    simulation_error_ = error.what();
     walk_recorder_.drop_sample_at(now);  // taken this tick: noise
-    finished_ = true;
+    end_as_blown_up(now, "the physics blew up: " + *blown);
     return;
   }
   if (fall.fell && !fell_) {

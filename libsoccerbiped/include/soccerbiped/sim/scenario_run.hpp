@@ -81,6 +81,9 @@ class ScenarioRun {
   void apply_pushes(double t);
   void record(double t, double now, const BallState* ball);
   void check_end(double now, const BallState* ball);
+  /// Ends the run on a state that is no longer a simulation (a DataError if
+  /// blow_up_is_error, else the report's simulation_error).
+  void end_as_blown_up(double now, const std::string& what);
   std::optional<SoccerOutcome> soccer_outcome() const;
   void fill_ball_report(const WalkSample* last_sane, double sim_time, ScenarioReport* r) const;
   bool task_succeeded(const ScenarioReport& r) const;

@@ -55,7 +55,8 @@ class World {
   /// Teleport a ball (release, reset). Its contact record is cleared.
   virtual void set_ball_state(BallId id, const BallState& state) = 0;
 
-  /// Advances exactly one step of `dt` seconds (dt > 0).
+  /// Advances exactly one step of `dt` seconds (dt > 0). Throws EngineError
+  /// if the engine stops on an internal error (the world is then unusable).
   virtual void step(double dt) = 0;
 
   /// Fills `out` (sized by the caller with resize_for, or resized here once).
