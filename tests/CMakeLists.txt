@@ -112,6 +112,12 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
     "--trace: /dev/full: could not write the trace" --duration 0.2 --trace /dev/full)
   sb_cli_test("walk: a directory for a character file" ${_w} 2 "is a directory, not a file"
     --character ${CMAKE_CURRENT_SOURCE_DIR})
+  # Accepted by the loader, these once ended in an ODE assertion (exit 3): a
+  # norm that overflowed to inf. Upside down, the first falls; the second walks.
+  sb_cli_test("walk: a root orientation with a 1e308 component is a direction" ${_w} 1 "fell at"
+    --duration 0.3 --character ${CMAKE_CURRENT_SOURCE_DIR}/cli/character_quaternion_1e308.json)
+  sb_cli_test("walk: a joint axis with a 1e308 component is a direction" ${_w} 0 "success"
+    --duration 0.3 --character ${CMAKE_CURRENT_SOURCE_DIR}/cli/character_axis_1e308.json)
   sb_cli_test("walk: a key twice in a controller file" ${_w} 2
     "walk_duplicate_key.json: /schema: duplicate key 'schema'" --controller ${CMAKE_CURRENT_SOURCE_DIR}/cli/walk_duplicate_key.json)
   sb_cli_test("walk: dt too fine to finish" ${_w} 2 "--dt: 1e-09 s is finer than any use needs" --dt 1e-9)
@@ -268,6 +274,14 @@ endif()
 if(SOCCERBIPED_BUILD_EXAMPLES AND Python3_FOUND)
   set(_sb_programs walk=$<TARGET_FILE:soccerbiped-walk> kick=$<TARGET_FILE:soccerbiped-kick>
     dribble=$<TARGET_FILE:soccerbiped-dribble> eval=$<TARGET_FILE:soccerbiped-eval>)
+  set(_sb_engines)
+  foreach(_engine ode bullet)
+    string(TOUPPER ${_engine} _ENGINE)
+    if(SOCCERBIPED_WITH_${_ENGINE})
+      list(APPEND _sb_engines ${_engine})
+    endif()
+  endforeach()
+  string(JOIN "," _sb_engines ${_sb_engines})
   set(_sb_display)
   if(TARGET soccerbiped-view)
     list(APPEND _sb_programs view=$<TARGET_FILE:soccerbiped-view>)
@@ -279,6 +293,12 @@ if(SOCCERBIPED_BUILD_EXAMPLES AND Python3_FOUND)
   add_test(NAME "cli: hostile values for every option of every program end in exit 0, 1 or 2"
     COMMAND ${_sb_display} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/fuzz_options.py --seed 1 --values 8
       ${_sb_programs})
+  add_test(NAME "cli: the data files the loader fuzzer accepts run on every engine without a crash"
+    COMMAND ${_sb_display} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_accepted.py
+      --harness $<TARGET_FILE:soccerbiped_fuzz_loaders> --seed 5 --per-target 10 --backends ${_sb_engines}
+      ${_sb_programs})
+  set_tests_properties("cli: the data files the loader fuzzer accepts run on every engine without a crash"
+    PROPERTIES LABELS cli TIMEOUT 900)
   add_test(NAME "cli: the option fuzzer fails on a program that exits 3"
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=${Python3_EXECUTABLE}
       "-DARGS=${CMAKE_CURRENT_SOURCE_DIR}/cli/fuzz_options.py|--values|2|walk=${CMAKE_CURRENT_SOURCE_DIR}/cli/fixture_internal_error.sh"

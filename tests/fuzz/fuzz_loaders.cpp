@@ -159,6 +159,10 @@ std::vector<Target> targets() {
 
 // The input in flight, for the sanitizers' death callback.
 std::string g_save_dir, g_current_target, g_current_input;
+// Accepted inputs kept for the programs to run (tests/cli/run_accepted.py).
+std::string g_keep_dir;
+long g_keep_per_target = 0;
+std::map<std::string, long> g_kept;
 
 std::string save_input(const std::string& target, const std::string& text, const std::string& tag) {
   if (g_save_dir.empty()) return "";
@@ -187,6 +191,11 @@ void try_input(const Target& t, const std::string& text, const std::string& tag,
   try {
     t.load(text);
     ++tally->accepted;
+    if (!g_keep_dir.empty() && g_kept[t.name] < g_keep_per_target) {
+      fs::create_directories(g_keep_dir);
+      std::ofstream(g_keep_dir + "/" + t.name + "--" + tag + ".json", std::ios::binary) << text;
+      ++g_kept[t.name];
+    }
   } catch (const DataError&) {
     ++tally->refused;
   } catch (const std::exception& e) {
@@ -218,6 +227,9 @@ int main(int argc, char** argv) {
   app.add_option("--save", g_save_dir, "directory to save failing inputs in");
   std::string seeds_dir;
   app.add_option("--write-seeds", seeds_dir, "write every target's unmutated inputs to this directory and stop");
+  app.add_option("--keep-accepted", g_keep_dir, "save accepted inputs (<target>--<tag>.json) in this directory");
+  app.add_option("--keep-per-target", g_keep_per_target, "how many accepted inputs of each target to save")
+      ->capture_default_str();
   bool inject_failure = false;
   app.add_flag("--inject-failure", inject_failure, "also feed a loader that throws std::logic_error (checks the harness)");
   CLI11_PARSE(app, argc, argv);

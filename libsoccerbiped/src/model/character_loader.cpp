@@ -207,8 +207,10 @@ void read_default_pose(const JsonNode& node, CharacterModel* model) {
     q.array_size(4);
     Eigen::Quaterniond quat(q.at(std::size_t{0}).number(), q.at(1).number(), q.at(2).number(),
                             q.at(3).number());
-    if (quat.norm() < 1e-9) q.fail("quaternion (w, x, y, z) must be non-zero");
-    pose.q_WR = quat.normalized();
+    // stableNorm: components near 1e308 must not overflow the norm to inf.
+    const double norm = quat.coeffs().stableNorm();
+    if (norm < 1e-9) q.fail("quaternion (w, x, y, z) must be non-zero");
+    pose.q_WR = Eigen::Quaterniond(quat.coeffs() / norm);
   }
   if (!node.has("joints")) return;
   const JsonNode joints = node.at("joints");

@@ -144,8 +144,9 @@ Eigen::Vector3d JsonNode::vec3() const {
 
 Eigen::Vector3d JsonNode::unit_vec3() const {
   const Eigen::Vector3d v = vec3();
-  if (v.norm() < 1e-9) fail("axis must be non-zero");
-  return v.normalized();
+  const double norm = v.stableNorm();  // no overflow to inf for components near 1e308
+  if (norm < 1e-9) fail("axis must be non-zero");
+  return v / norm;
 }
 
 std::string read_text_file(const std::string& path) {

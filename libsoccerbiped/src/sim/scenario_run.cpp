@@ -53,7 +53,13 @@ BallState released(const BallRelease& release, const BallParams& params) {
 
 ScenarioRun::ScenarioRun(const Scenario& sc, const BackendRegistry& backends) : sc_(sc) {
   validate_scenario(sc_);
-  build_walker(backends);
+  try {
+    build_walker(backends);
+  } catch (const EngineError& e) {  // the engine refused the character as given
+    throw DataError("simulation", "set-up",
+                    fmt::format("the physics engine stopped on the character ({}); a mass, inertia, shape, axis or "
+                                "pose far out of range?", e.what()));
+  }
   if (sc_.ball) {
     const double gap = (sc_.ball->p_W - p_WComStart_.head<2>()).norm();
     if (gap < kBallClearance)
