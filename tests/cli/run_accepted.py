@@ -44,7 +44,7 @@ def commands(target, path, programs, backend):
     if target == "trial-record":
         return [[programs["eval"], "merge", path]] if backend == "ode" else []
     if target == "trace" and "view" in programs:
-        return [[programs["view"], "--replay", path, "--screenshot", "0.05", os.devnull + ".png"]]
+        return [[programs["view"], "--replay", path, "--screenshot", "0.05", os.path.join(os.path.dirname(path), "replay.png")]]
     return []
 
 
