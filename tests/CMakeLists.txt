@@ -69,7 +69,8 @@ add_executable(soccerbiped_contract_tests
   contract/test_character_contract.cpp
   contract/test_torque_contract.cpp)
 target_link_libraries(soccerbiped_contract_tests PRIVATE soccerbiped_test_main soccerbiped_test_support)
-catch_discover_tests(soccerbiped_contract_tests TEST_PREFIX "contract: " PROPERTIES LABELS contract)
+catch_discover_tests(soccerbiped_contract_tests TEST_PREFIX "contract: " PROPERTIES LABELS contract
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp")
 
 # ---- scenario tests: the real controllers for seconds to minutes -----------
 add_executable(soccerbiped_scenario_tests scenario/test_walk_scenarios.cpp scenario/test_footstep_walk_scenarios.cpp

@@ -114,5 +114,16 @@ fi
     echo
     echo "$throughput"
   fi
+  # The soak is its own (longer) run: soak.sh writes RESULTS-soak.md; its
+  # soundness table is carried over here.
+  soak=$root/examples/eval/RESULTS-soak.md
+  if [ -f "$soak" ]; then
+    echo
+    echo "### Soak"
+    echo
+    echo "From [\`RESULTS-soak.md\`](RESULTS-soak.md) (\`bash examples/eval/soak.sh\`):"
+    echo
+    sed -n '/^## Soak/,/^\*\*all\*\*\|^| \*\*all/p' "$soak" | tail -n +3
+  fi
 } > "$results"
 echo "wrote $results"

@@ -4,6 +4,7 @@
 // unknown members, deep nesting, odd strings) and in the text (duplicate keys,
 // number literals JSON or double cannot hold, bytes flipped, inserted, cut).
 
+#include <cstdint>
 #include <random>
 #include <string>
 
