@@ -31,6 +31,7 @@ add_library(soccerbiped_core
   src/model/leg_ik.cpp
   src/world/backend_registry.cpp
   src/world/contact_rules.cpp
+  src/world/penalty_contact.cpp
   src/world/world_config.cpp
   src/control/ball_impact.cpp
   src/control/balance_strategy.cpp

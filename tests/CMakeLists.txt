@@ -17,6 +17,7 @@ add_executable(soccerbiped_unit_tests
   unit/test_kinematics.cpp
   unit/test_leg_ik.cpp
   unit/test_pd_servo.cpp
+  unit/test_penalty_contact.cpp
   unit/test_registry.cpp
   unit/test_run_plot.cpp
   unit/test_soccer.cpp
