@@ -19,6 +19,8 @@ import subprocess
 import sys
 import tempfile
 
+from program_run import failure_of
+
 # Options whose value is a file: fuzzing them tests the file system.
 FILE_OPTIONS = {"--character", "--controller", "--walk-controller", "--report", "--trace", "--svg",
                 "--fel-load", "--fel-save", "--out", "--ranges", "--record", "--screenshot", "--replay",
@@ -28,7 +30,6 @@ HOSTILE = ["nan", "-nan", "inf", "-inf", "1e308", "-1e308", "1e-308", "4.9e-324"
            "-2147483649", "18446744073709551616", "1e6,1e6", "nan,1", "1,nan,2,3,4", "inf,0,0,0,1",
            "1e308,1e308,1e308,1e308,1e308", "1,2,3,4,5,6,7", "-1e308,-1e308", "0,0", "1;2", "1 2", "\u00e9",
            "--", "-", "%s%n", "0.1.2"]
-BAD_OUTPUT = re.compile(r"terminate called|Sanitizer|runtime error:|Segmentation|Aborted|core dumped")
 
 
 def options_of(command):
@@ -77,15 +78,9 @@ def main():
             for value in values:
                 command = [path] + base[name] + ([option] if value is None else [option, value])
                 runs += 1
-                try:
-                    done = subprocess.run(command, capture_output=True, text=True, timeout=args.timeout,
-                                          cwd=work, errors="replace")
-                except subprocess.TimeoutExpired:
-                    failures.append((command, f"no exit within {args.timeout} s"))
-                    continue
-                bad = BAD_OUTPUT.search(done.stderr)
-                if done.returncode not in (0, 1, 2) or bad:
-                    failures.append((command, f"exit {done.returncode}: {done.stderr.strip()[-300:]}"))
+                why = failure_of(command, args.timeout, work)
+                if why:
+                    failures.append((command, why))
     for command, why in failures:
         print("FAIL", " ".join(repr(c) for c in command), "->", why, file=sys.stderr)
     print(f"{runs} runs of {len(args.programs)} programs (seed {args.seed}): {len(failures)} failed")

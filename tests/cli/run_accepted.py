@@ -13,12 +13,12 @@ Exit status: 0 every run passed, 1 one did not (each is printed).
 """
 import argparse
 import os
-import re
 import subprocess
 import sys
 import tempfile
 
-BAD_OUTPUT = re.compile(r"terminate called|Sanitizer|runtime error:|Segmentation|Aborted|core dumped")
+from program_run import failure_of
+
 SHORT = ["--duration", "0.3"]
 
 
@@ -68,14 +68,9 @@ def main():
         for backend in args.backends.split(","):
             for command in commands(target, os.path.join(work, name), programs, backend):
                 runs += 1
-                try:
-                    done = subprocess.run(command, capture_output=True, text=True, timeout=args.timeout,
-                                          cwd=work, errors="replace")
-                except subprocess.TimeoutExpired:
-                    failures.append((command, f"no exit within {args.timeout} s"))
-                    continue
-                if done.returncode not in (0, 1, 2) or BAD_OUTPUT.search(done.stderr):
-                    failures.append((command, f"exit {done.returncode}: {done.stderr.strip()[-300:]}"))
+                why = failure_of(command, args.timeout, work)
+                if why:
+                    failures.append((command, why))
     for command, why in failures:
         print("FAIL", " ".join(command), "->", why, file=sys.stderr)
     print(f"{runs} runs on {len(os.listdir(work))} accepted files (seed {args.seed}): {len(failures)} failed")

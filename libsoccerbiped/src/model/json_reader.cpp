@@ -28,17 +28,6 @@ const char* type_label(const nlohmann::json& j) {
   }
 }
 
-// JSON pointer escaping (RFC 6901).
-std::string escape_token(const std::string& key) {
-  std::string out;
-  for (char c : key) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
-  }
-  return out;
-}
-
 }  // namespace
 
 void ReadLog::reject_unread(const nlohmann::json& doc, const std::string& source) const { check(doc, "", source); }

@@ -64,6 +64,8 @@ class JsonNode {
   ReadLog* log_;
 };
 
+/// A member name as a JSON-pointer token (RFC 6901: "~" → "~0", "/" → "~1").
+std::string escape_token(const std::string& key);
 /// Reads a whole file; fails with DataError(source = path) if unreadable.
 std::string read_text_file(const std::string& path);
 /// The file name part of a path (what errors name).

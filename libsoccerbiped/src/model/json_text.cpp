@@ -5,23 +5,13 @@
 
 #include <fmt/format.h>
 
+#include "model/json_reader.hpp"
 #include "soccerbiped/model/data_error.hpp"
 
 namespace soccerbiped {
 namespace {
 
 using nlohmann::json;
-
-// JSON pointer escaping (RFC 6901).
-std::string escape_token(const std::string& key) {
-  std::string out;
-  for (char c : key) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
-  }
-  return out;
-}
 
 // Follows the parser through the document so that a refusal can name the
 // JSON pointer of the value at fault: one frame per open object or array.
@@ -61,7 +51,7 @@ class DocumentWalk {
 
   void on_key(const std::string& key) {
     Frame& f = frames_.back();
-    f.token = escape_token(key);
+    f.token = detail::escape_token(key);
     if (!f.keys.insert(key).second) fail(fmt::format("duplicate key '{}' (a key may appear once per object)", key));
   }
   void enter_child() {
@@ -81,6 +71,20 @@ class DocumentWalk {
 };
 
 }  // namespace
+
+namespace detail {
+
+std::string escape_token(const std::string& key) {
+  std::string out;
+  for (char c : key) {
+    if (c == '~') out += "~0";
+    else if (c == '/') out += "~1";
+    else out += c;
+  }
+  return out;
+}
+
+}  // namespace detail
 
 nlohmann::json parse_json_text(const std::string& text, const std::string& source) {
   DocumentWalk walk(source);
