@@ -146,7 +146,9 @@ void collect_non_finite(const json& value, const std::string& path, std::vector<
 std::string report_to_json(const ScenarioReport& r) {
   json j = report_tree(r);
   // A null where a number belongs must not pass unexplained.
-  for (const std::string& where : non_finite_numbers(r))
+  std::vector<std::string> non_finite;
+  collect_non_finite(j, "", &non_finite);
+  for (const std::string& where : non_finite)
     j["warnings"].push_back("non-finite number at " + where + " (written as null)");
   return j.dump(2);
 }
