@@ -29,9 +29,11 @@ add_library(soccerbiped_core
   src/model/json_text.cpp
   src/model/kinematics.cpp
   src/model/leg_ik.cpp
+  src/model/penalty_contact.cpp
+  src/model/shape.cpp
   src/world/backend_registry.cpp
   src/world/contact_rules.cpp
-  src/world/penalty_contact.cpp
+  src/world/penalty_ground.cpp
   src/world/world_config.cpp
   src/control/ball_impact.cpp
   src/control/balance_strategy.cpp

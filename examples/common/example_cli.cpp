@@ -60,10 +60,7 @@ void apply_common_options(const CommonOptions& o, Scenario* s) {
     if (!(v[4] > 0)) throw DataError("--push", p, "duration must be > 0");
     s->pushes.push_back({v[0], v[4], Eigen::Vector3d(v[1], v[2], v[3])});
   }
-  if (o.contact == "penalty")
-    throw DataError("--contact", o.contact, "the penalty contact model is not implemented yet; use engine");
-  if (o.contact != "engine")
-    throw DataError("--contact", o.contact, "unknown contact model (expected engine or penalty)");
+  s->contact = parse_contact_model(o.contact, "--contact");
   if (!o.character_file.empty()) s->character = load_character_file(o.character_file);
   if (o.balance == "capture-point" && o.character_file.empty()) s->character = human_feet_character();
   const CharacterModel& model = s->character.bodies.empty() ? default_character() : s->character;

@@ -200,6 +200,7 @@ TrialRecord run_trial(const BatchPlan& plan, const BackendRegistry& backends, co
   in.rng = &rng;
   in.backends = &backends;
   in.balance = plan.balance;
+  in.contact = plan.contact;
   TrialResult result = plan.trial(in);
 
   TrialRecord r;

@@ -39,6 +39,7 @@ struct BatchPlan {
   Shard shard;
   int jobs = 1;                       ///< worker processes (1: run in this process)
   std::string balance;                ///< --balance, handed to every trial
+  ContactModel contact = ContactModel::kEngine;  ///< --contact, handed to every trial
 };
 
 /// The (backend, trial) pairs of the shard, in output order.

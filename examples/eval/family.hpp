@@ -15,6 +15,7 @@
 
 #include "ranges.hpp"
 #include "soccerbiped/world/backend_registry.hpp"
+#include "soccerbiped/world/penalty_ground.hpp"
 #include "trial_record.hpp"
 #include "trial_seed.hpp"
 
@@ -37,6 +38,8 @@ struct TrialInput {
   const BackendRegistry* backends = nullptr;
   /// --balance: "" (the default walk), "simbicon" or "capture-point" (apply_balance_choice).
   std::string balance;
+  /// --contact: the feet's ground contact model.
+  ContactModel contact = ContactModel::kEngine;
 };
 
 struct TrialResult {

@@ -42,6 +42,7 @@ struct RunOptions {
   std::uint64_t seed = 0;
   std::optional<double> duration;
   std::string balance;
+  std::string contact = "engine";
 };
 
 std::ofstream open_output(const std::string& path) {
@@ -89,6 +90,7 @@ int run_command(const RunOptions& o) {
   if (!o.balance.empty() && o.balance != "simbicon" && o.balance != "capture-point")
     throw DataError("--balance", o.balance, "unknown balance strategy (expected simbicon or capture-point)");
   plan.balance = o.balance;
+  plan.contact = parse_contact_model(o.contact, "--contact");
   std::ofstream out;
   if (!o.out_path.empty()) out = open_output(o.out_path);
 
@@ -194,6 +196,8 @@ int main(int argc, char** argv) {
   run->add_option("--balance", o.balance,
                   "walk balance strategy: simbicon|capture-point (capture-point: the footstep walk on the "
                   "human-feet character; default: each family's built-in walk)");
+  run->add_option("--contact", o.contact, "foot-ground contact: engine|penalty (the seed's penalty model)")
+      ->capture_default_str();
 
   CLI::App* merge = app.add_subcommand("merge", "combine the JSON lines of shards (or runs) into one table");
   std::vector<std::string> inputs;

@@ -22,6 +22,7 @@ struct PushedWalk {
   double force = 0.0;             ///< [N], horizontal
   double direction = 0.0;         ///< [rad] about z from +x (the walking direction)
   std::string balance;            ///< --balance of the walk program
+  ContactModel contact = ContactModel::kEngine;  ///< --contact
 };
 
 struct PushedWalkRun {

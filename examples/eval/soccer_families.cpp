@@ -61,6 +61,7 @@ TrialResult run_soccer(const std::string& family, ScenarioSkill skill, const Soc
   }
   s.blow_up_is_error = false;  // a blown-up trial is recorded as a failure; the batch goes on
   apply_balance_choice(in.balance, false, &s);
+  s.contact = in.contact;
   const ScenarioReport r = run_scenario(s, *in.backends);
   TrialResult out;
   out.params = {{"ball", {set.ball_W.x(), set.ball_W.y()}},
@@ -101,6 +102,7 @@ TrialResult run_soccer(const std::string& family, ScenarioSkill skill, const Soc
                                                  : fmt::format(",{},{}", set.ball_v_W.x(), set.ball_v_W.y()),
                            where);
   if (!in.balance.empty()) out.replay += " --balance " + in.balance;
+  if (in.contact != ContactModel::kEngine) out.replay += fmt::format(" --contact {}", contact_model_name(in.contact));
   return out;
 }
 

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "soccerbiped/model/data_error.hpp"
-#include "soccerbiped/world/penalty_contact.hpp"
+#include "soccerbiped/model/penalty_contact.hpp"
 
 using namespace soccerbiped;
 using Catch::Matchers::Contains;

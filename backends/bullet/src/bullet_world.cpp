@@ -31,6 +31,9 @@ static_assert(sizeof(btScalar) == sizeof(double), "SoccerBiped needs Bullet in d
 // Stored in btCollisionObject user indices: kind, owner, body.
 // 1 + ObjectKind: Bullet leaves 0 for objects it makes itself.
 enum Kind { kGround = 1, kCharacter = 2, kBall = 3, kBox = 4 };
+// The ground's own collision filter group, so that a character body can be
+// kept off the ground alone (set_ground_contact) and still touch the boxes.
+constexpr int kGroundFilter = 1 << 6;
 
 btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
 btQuaternion bt(const Eigen::Quaterniond& q) { return btQuaternion(q.x(), q.y(), q.z(), q.w()); }
@@ -120,8 +123,8 @@ class BulletWorld final : public World {
       ground_ = std::make_unique<btCollisionObject>();
       ground_->setCollisionShape(ground_shape_.get());
       ground_->setUserIndex(kGround);
-      world_->addCollisionObject(ground_.get(), btBroadphaseProxy::StaticFilter,
-                                 btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+      world_->addCollisionObject(ground_.get(), kGroundFilter,
+                                 btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter ^ kGroundFilter);
     }
   }
 
@@ -245,6 +248,7 @@ class BulletWorld final : public World {
     }
 
     // Colliders.
+    ch->body_collider.assign(nb, nullptr);
     for (int b = 0; b < nb; ++b) {
       const BodyDef& def = model.bodies[b];
       if (def.shapes.empty()) continue;
@@ -259,6 +263,7 @@ class BulletWorld final : public World {
       if (l < 0) mb->setBaseCollider(col.get());
       else mb->getLink(l).m_collider = col.get();
       world_->addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
+      ch->body_collider[b] = col.get();
       ch->compounds.push_back(std::move(shape));
       ch->colliders.push_back(std::move(col));
     }
@@ -338,6 +343,18 @@ class BulletWorld final : public World {
   }
 
 
+  void set_ground_contact(CharacterId id, int body, bool enabled) override {
+    if (id.index < 0 || id.index >= static_cast<int>(characters_.size()) || body < 0 ||
+        body >= static_cast<int>(characters_[id.index]->body_collider.size()))
+      throw DataError("bullet", "set_ground_contact", fmt::format("no body {} in character {}", body, id.index));
+    btMultiBodyLinkCollider* col = characters_[id.index]->body_collider[body];
+    if (col == nullptr) return;  // a body without shapes touches nothing
+    // Re-adding the collider is how Bullet takes a new filter mask.
+    world_->removeCollisionObject(col);
+    const int mask = enabled ? btBroadphaseProxy::AllFilter : btBroadphaseProxy::AllFilter ^ kGroundFilter;
+    world_->addCollisionObject(col, btBroadphaseProxy::DefaultFilter, mask);
+  }
+
   void set_ball_state(BallId id, const BallState& s) override {
     Ball& ball = *balls_.at(id.index);
     ball.body->setWorldTransform(btTransform(bt(s.q_WBl.normalized()), bt(s.p_WBl)));
@@ -412,6 +429,7 @@ class BulletWorld final : public World {
     std::vector<std::unique_ptr<btCollisionShape>> shapes;
     std::vector<std::unique_ptr<btCompoundShape>> compounds;
     std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+    std::vector<btMultiBodyLinkCollider*> body_collider;  // per body, null without shapes
     std::vector<ContactForces> contact;
     btAlignedObjectArray<btQuaternion> world_to_local;
     btAlignedObjectArray<btVector3> local_origin;

@@ -33,6 +33,7 @@ struct GeomTag {
   Kind kind = Kind::kGround;
   int owner = -1;  // character or ball index
   int body = -1;   // body index within the character
+  bool ground_contact = true;  // a character body the engine lets touch the ground
 };
 
 Eigen::Vector3d to_eigen(const dReal* v) { return {v[0], v[1], v[2]}; }
@@ -130,6 +131,7 @@ class OdeWorld final : public World {
       GeomTag* tag = new_tag(Kind::kCharacter, id, static_cast<int>(i));
       for (const Shape& s : def.shapes) attach_shape(b, s, tag);
       ch->bodies.push_back(b);
+      ch->tags.push_back(tag);
     }
     for (const JointDef& j : model.joints) create_joint(ch.get(), j, zero_poses);
 
@@ -202,6 +204,13 @@ class OdeWorld final : public World {
   }
 
 
+  void set_ground_contact(CharacterId id, int body, bool enabled) override {
+    if (id.index < 0 || id.index >= static_cast<int>(characters_.size()) || body < 0 ||
+        body >= static_cast<int>(characters_[id.index]->tags.size()))
+      throw DataError("ode", "set_ground_contact", fmt::format("no body {} in character {}", body, id.index));
+    characters_[id.index]->tags[body]->ground_contact = enabled;
+  }
+
   void set_ball_state(BallId id, const BallState& s) override {
     Ball& ball = balls_.at(id.index);
     dBodySetPosition(ball.body, s.p_WBl.x(), s.p_WBl.y(), s.p_WBl.z());
@@ -271,6 +280,7 @@ class OdeWorld final : public World {
   struct Character {
     CharacterModel model;
     std::vector<dBodyID> bodies;
+    std::vector<GeomTag*> tags;  // per body, shared by its geoms
     std::vector<ContactForces> contact;
   };
   struct Ball {
@@ -406,6 +416,7 @@ class OdeWorld final : public World {
     const bool a_static = a->kind == Kind::kGround || a->kind == Kind::kBox;
     const bool b_static = b->kind == Kind::kGround || b->kind == Kind::kBox;
     if (a_static && b_static) return;
+    if ((a->kind == Kind::kGround && !b->ground_contact) || (b->kind == Kind::kGround && !a->ground_contact)) return;
     if (a->kind == Kind::kCharacter && b->kind == Kind::kCharacter && a->owner == b->owner) return;
     const ContactMaterial* mat = material(a->kind, b->kind);
     if (mat == nullptr) return;

@@ -1,5 +1,6 @@
 #include "soccerbiped/model/character_loader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -28,6 +29,9 @@ constexpr double kMinMass = 1e-4, kMaxMass = 1e5;            // [kg]
 constexpr double kMinInertia = 1e-10, kMaxInertia = 1e5;     // [kg·m²]
 constexpr double kMinRadius = 1e-4, kMaxRadius = 10.0;       // [m]
 constexpr double kMaxShapeOffset = 10.0;                     // |coordinate| in the body frame [m]
+// A penalty contact point must lie in one of its body's shapes: on a box's
+// corner or a sphere's lowest point, to this much [m].
+constexpr double kContactPointTolerance = 1e-4;
 
 Eigen::Vector3d shape_point(const JsonNode& node) {
   const Eigen::Vector3d p = node.vec3();
@@ -83,6 +87,20 @@ BodyDef read_body(const JsonNode& node) {
   const JsonNode shapes = node.at("shapes");
   const std::size_t n = shapes.array_size();
   for (std::size_t i = 0; i < n; ++i) b.shapes.push_back(read_shape(shapes.at(i)));
+  if (node.has("contact_points")) {
+    const JsonNode points = node.at("contact_points");
+    const std::size_t np = points.array_size();
+    for (std::size_t i = 0; i < np; ++i) {
+      const Eigen::Vector3d p_B = points.at(i).vec3();
+      const bool inside = std::any_of(b.shapes.begin(), b.shapes.end(), [&](const Shape& s) {
+        return shape_contains(s, p_B, kContactPointTolerance);
+      });
+      if (!inside)
+        points.at(i).fail(fmt::format("contact point ({}, {}, {}) lies outside every shape of body '{}'", p_B.x(),
+                                      p_B.y(), p_B.z(), b.name));
+      b.contact_points_B.push_back(p_B);
+    }
+  }
   if (node.has("foot")) {
     const std::string side = node.at("foot").string();
     if (side == "left") b.foot = FootSide::kLeft;
@@ -197,6 +215,18 @@ void order_as_tree(const JsonNode& joints_node, CharacterModel* model) {
   model->joints = std::move(ordered);
 }
 
+// The "penalty_contact" section: every field optional (defaults: PenaltyContactParams).
+PenaltyContactParams read_penalty_contact(const JsonNode& node) {
+  node.require_object();
+  PenaltyContactParams p;
+  if (node.has("k_normal")) p.k_normal = node.at("k_normal").positive();
+  if (node.has("d_normal")) p.d_normal = node.at("d_normal").non_negative();
+  if (node.has("mu")) p.mu = node.at("mu").non_negative();
+  if (node.has("k_tangent")) p.k_tangent = node.at("k_tangent").non_negative();
+  if (node.has("d_tangent")) p.d_tangent = node.at("d_tangent").non_negative();
+  return p;
+}
+
 void read_default_pose(const JsonNode& node, CharacterModel* model) {
   CharacterPose& pose = model->default_pose;
   pose = CharacterPose{};
@@ -264,6 +294,7 @@ CharacterModel parse_document(const nlohmann::json& doc, const std::string& sour
     model.joints.push_back(std::move(j));
   }
   order_as_tree(joints, &model);
+  if (root.has("penalty_contact")) model.penalty_contact = read_penalty_contact(root.at("penalty_contact"));
   read_default_pose(root.at("default_pose"), &model);
   log.reject_unread(doc, source);
   return model;

@@ -41,6 +41,12 @@ int CharacterModel::parent_joint(int body) const {
   return -1;
 }
 
+bool CharacterModel::has_contact_points() const {
+  for (const BodyDef& b : bodies)
+    if (!b.contact_points_B.empty()) return true;
+  return false;
+}
+
 CharacterPose CharacterModel::zero_pose() const {
   CharacterPose pose = default_pose;
   pose.joint_coordinates.assign(joints.size(), Eigen::Vector3d::Zero());

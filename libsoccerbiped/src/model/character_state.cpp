@@ -22,18 +22,24 @@ void complete_character_state(const CharacterModel& model, CharacterState* s) {
   Eigen::Vector3d p_sum = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_sum = Eigen::Vector3d::Zero();
   double m_sum = 0.0;
-  s->foot_grf_W[0].setZero();
-  s->foot_grf_W[1].setZero();
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
     const double m = model.bodies[i].mass;
     p_sum += m * s->bodies[i].p_WB;
     v_sum += m * s->bodies[i].v_WB;
     m_sum += m;
-    if (model.bodies[i].foot == FootSide::kLeft) s->foot_grf_W[0] += s->bodies[i].contact.from_ground_W;
-    if (model.bodies[i].foot == FootSide::kRight) s->foot_grf_W[1] += s->bodies[i].contact.from_ground_W;
   }
   s->p_WCom = p_sum / m_sum;
   s->v_WCom = v_sum / m_sum;
+  sum_foot_forces(model, s);
+}
+
+void sum_foot_forces(const CharacterModel& model, CharacterState* s) {
+  s->foot_grf_W[0].setZero();
+  s->foot_grf_W[1].setZero();
+  for (std::size_t i = 0; i < model.bodies.size(); ++i) {
+    if (model.bodies[i].foot == FootSide::kLeft) s->foot_grf_W[0] += s->bodies[i].contact.from_ground_W;
+    if (model.bodies[i].foot == FootSide::kRight) s->foot_grf_W[1] += s->bodies[i].contact.from_ground_W;
+  }
 }
 
 }  // namespace soccerbiped

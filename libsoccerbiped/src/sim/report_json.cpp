@@ -110,6 +110,7 @@ json report_tree(const ScenarioReport& r) {
   j["schema"] = "soccerbiped.report/1";
   j["scenario"] = r.scenario;
   j["backend"] = r.backend;
+  j["contact"] = r.contact;
   j["seed"] = r.seed;
   j["dt"] = r.dt;
   j["sim_time"] = r.sim_time;

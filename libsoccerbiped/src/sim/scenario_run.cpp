@@ -89,12 +89,15 @@ void ScenarioRun::build_walker(const BackendRegistry& backends) {
   CharacterPose pose = model_.default_pose;
   pose.v_W = sc_.initial_velocity_W;
   character_ = world_->add_character(model_, pose);
+  if (sc_.contact == ContactModel::kPenalty) penalty_.emplace(world_.get(), character_, model_);
   std::optional<double> plan_speed;
   if (def.balance == BalanceStrategyKind::kCapturePoint) plan_speed = def.capture_point.plan_speed;
   schedule_.emplace(sc_, def.steering.default_speed, plan_speed);
   controller_ = std::make_unique<WalkController>(model_, std::move(def), sc_.dt);
   walk_ = controller_->initial_memory();
   warnings_ = controller_->warnings();
+  if (penalty_)
+    for (std::string& w : penalty_stability_warnings(model_, sc_.dt)) warnings_.push_back(std::move(w));
   if (!sc_.fel_load_path.empty()) {
     if (!controller_->def().fel.enabled) throw DataError("--fel-load", sc_.fel_load_path, "feedback error learning is off");
     walk_.fel.learner.load_json(read_file(sc_.fel_load_path), sc_.fel_load_path);
@@ -166,6 +169,7 @@ void ScenarioRun::step() {
   controller_->compute(state_, command, walk_, tau_.data());
   world_->add_joint_torques(character_, tau_.data(), static_cast<int>(tau_.size()));
   apply_pushes(t);
+  if (penalty_) penalty_->apply(state_);
   try {
     world_->step(sc_.dt);
   } catch (const EngineError& e) {
@@ -173,6 +177,7 @@ void ScenarioRun::step() {
     return;
   }
   world_->read_character_state(character_, &state_);
+  if (penalty_) penalty_->report_into(&state_);
   ++tick_;
   const double now = world_->time();
   if (ball_) ball = world_->ball_state(*ball_);
@@ -258,6 +263,7 @@ ScenarioReport ScenarioRun::report() const {
   ScenarioReport r;
   r.scenario = sc_.name;
   r.backend = sc_.backend;
+  r.contact = contact_model_name(sc_.contact);
   r.seed = sc_.seed;
   r.dt = sc_.dt;
   r.warnings = warnings_;

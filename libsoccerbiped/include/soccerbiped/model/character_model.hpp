@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "soccerbiped/model/penalty_contact.hpp"
 #include "soccerbiped/model/shape.hpp"
 
 namespace soccerbiped {
@@ -32,6 +33,10 @@ struct BodyDef {
   Eigen::Vector3d inertia_B = Eigen::Vector3d::Zero();  ///< principal moments about the COM, axes of B [kg·m²]
   std::vector<Shape> shapes;                           ///< collision geometry in B
   FootSide foot = FootSide::kNone;
+  /// Where the penalty contact model (--contact penalty) touches the ground:
+  /// points of this body's shapes [m], B — the seed's front and back of the
+  /// feet. Empty for bodies that keep the engine's ground contact.
+  std::vector<Eigen::Vector3d> contact_points_B;
 };
 
 /// A joint between a parent and a child body.
@@ -83,6 +88,8 @@ struct CharacterModel {
   std::vector<JointDef> joints;   ///< ordered so that a joint's parent is the root or the child of an earlier joint
   int root = 0;                   ///< index of the root body (the pelvis)
   CharacterPose default_pose;
+  /// The law at every contact point of every body (the file's "penalty_contact").
+  PenaltyContactParams penalty_contact;
 
   double total_mass() const;
   /// Internal (joint) degrees of freedom; add 6 for the floating root.
@@ -92,6 +99,8 @@ struct CharacterModel {
   int joint_index(const std::string& name) const;
   /// Index of the joint whose child is `body`, or -1 for the root.
   int parent_joint(int body) const;
+  /// Whether any body has penalty contact points.
+  bool has_contact_points() const;
   /// A pose with the root placed like the default pose and every joint at zero.
   CharacterPose zero_pose() const;
 };

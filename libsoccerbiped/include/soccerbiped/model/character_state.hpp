@@ -49,4 +49,8 @@ struct CharacterState {
 /// every backend derives these quantities the same way. No allocation once sized.
 void complete_character_state(const CharacterModel& model, CharacterState* state);
 
+/// Recomputes foot_grf_W from the bodies' ground forces (a part of
+/// complete_character_state, for a ground force added afterwards).
+void sum_foot_forces(const CharacterModel& model, CharacterState* state);
+
 }  // namespace soccerbiped

@@ -24,4 +24,7 @@ struct Shape {
   Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();
 };
 
+/// Whether p_B [m], B, lies in the shape or within `tolerance` [m] of it.
+bool shape_contains(const Shape& shape, const Eigen::Vector3d& p_B, double tolerance);
+
 }  // namespace soccerbiped

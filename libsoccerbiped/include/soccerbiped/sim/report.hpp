@@ -56,6 +56,7 @@ struct Footstep {
 
 struct ScenarioReport {
   std::string scenario, backend;
+  std::string contact = "engine";  ///< the feet's ground contact model: engine or penalty
   std::uint32_t seed = 0;
   double dt = 0.0, sim_time = 0.0, wall_time = 0.0, real_time_factor = 0.0;
   std::int64_t steps = 0;     ///< physics steps

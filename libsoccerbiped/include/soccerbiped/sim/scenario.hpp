@@ -17,6 +17,7 @@
 #include "soccerbiped/soccer/soccer_controller_def.hpp"
 #include "soccerbiped/control/walk_command.hpp"
 #include "soccerbiped/control/walk_controller_def.hpp"
+#include "soccerbiped/world/penalty_ground.hpp"
 #include "soccerbiped/world/world_config.hpp"
 
 namespace soccerbiped {
@@ -84,6 +85,9 @@ struct Scenario {
   double duration = 20.0;     ///< simulated time [s]
   std::uint32_t seed = 0;
   WorldConfig world;
+  /// The feet's ground contact: the engine's, or the seed's penalty model with
+  /// the character's contact points and "penalty_contact" law.
+  ContactModel contact = ContactModel::kEngine;
   CharacterModel character;   ///< empty: the default biped
   std::optional<WalkControllerDef> controller;  ///< empty: the default walk
   WalkCommand command;        ///< at t = 0 (speed defaults to the controller's)

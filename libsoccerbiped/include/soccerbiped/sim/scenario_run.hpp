@@ -26,6 +26,7 @@
 #include "soccerbiped/soccer/goal.hpp"
 #include "soccerbiped/soccer/soccer_task.hpp"
 #include "soccerbiped/world/backend_registry.hpp"
+#include "soccerbiped/world/penalty_ground.hpp"
 #include "soccerbiped/world/world.hpp"
 
 namespace soccerbiped {
@@ -66,6 +67,8 @@ class ScenarioRun {
   std::optional<BallId> ball() const { return ball_; }
   const Goal* goal() const { return goal_ ? &*goal_ : nullptr; }
   const Scenario& scenario() const { return sc_; }
+  /// The penalty ground (its points and their forces), or null with engine contact.
+  const PenaltyGround* penalty_ground() const { return penalty_ ? &*penalty_ : nullptr; }
 
   /// Interactive events: a push on the torso from now, and a ball released
   /// (or moved) to `release`.
@@ -99,6 +102,7 @@ class ScenarioRun {
   std::optional<SoccerTask> task_;
   std::optional<BallId> ball_;
   std::optional<Goal> goal_;
+  std::optional<PenaltyGround> penalty_;
   CharacterState state_;
   std::vector<Eigen::Vector3d> tau_;
   std::vector<Push> live_pushes_;

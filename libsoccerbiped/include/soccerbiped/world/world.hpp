@@ -15,6 +15,7 @@
 #include "soccerbiped/model/ball.hpp"
 #include "soccerbiped/model/character_model.hpp"
 #include "soccerbiped/model/character_state.hpp"
+#include "soccerbiped/model/data_error.hpp"
 #include "soccerbiped/model/static_box.hpp"
 #include "soccerbiped/world/world_config.hpp"
 
@@ -52,6 +53,15 @@ class World {
   /// A force [N], W, applied at world point p_W [m] of a body. Until the next step.
   virtual void add_body_force_at(CharacterId id, int body, const Eigen::Vector3d& f_W,
                                  const Eigen::Vector3d& p_W) = 0;
+  /// Whether the engine lets `body` of a character touch the ground (on by
+  /// default). Off, the body passes through the field plane and the core's
+  /// penalty contact model (PenaltyGround) gives its ground force instead; it
+  /// still touches balls, boxes and other characters. Any time, from the next
+  /// step on. A backend that cannot throws DataError (this default).
+  virtual void set_ground_contact(CharacterId /*id*/, int /*body*/, bool /*enabled*/) {
+    throw DataError("--contact", backend_name(),
+                    "this backend cannot switch off a body's ground contact, which the penalty contact model needs");
+  }
   /// Teleport a ball (release, reset). Its contact record is cleared.
   virtual void set_ball_state(BallId id, const BallState& state) = 0;
 

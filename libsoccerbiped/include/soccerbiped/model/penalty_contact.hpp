@@ -3,23 +3,29 @@
 /// The seed's foot contact (§V): a spring-and-damper penalty force at points
 /// of the feet against the field plane z = 0, with Coulomb friction from a
 /// tangential spring anchored where the point touched down. Computed by the
-/// core, so it is the same law on every engine. (Issue 24: the law; the
-/// runner applying it through World::add_body_force_at comes next.)
+/// core, so it is the same law on every engine. The points are character
+/// data (BodyDef::contact_points_B); PenaltyGround (world/) applies the law.
 
 #include <Eigen/Core>
 
 namespace soccerbiped {
 
 /// One contact point's law. The stiffness is the seed's J2D monitor points'
-/// (1e5 N/m per point); the damping is below J2D's 6000 N·s/m, which J2D ran
-/// at 20 kHz: an explicit step of 1/2000 s holds only d·dt/m < 2, and a point
-/// of a foot carries a quarter kilogram of it.
+/// (1e5 N/m per point); the damping is far below J2D's 6000 N·s/m, which J2D
+/// ran at 20 kHz: an explicit step of 1/2000 s holds only d·dt/m < 2, and a
+/// point of a foot carries 0.2 kg of it. The tangential spring is softer
+/// still: at k_t 1e5, d_t 800 (d·dt/m = 2) the feet chattered and the walk
+/// fell within 4 s on both engines; at 5e4 / 300 it walks as on engine contact.
 struct PenaltyContactParams {
   double k_normal = 1e5;        ///< [N/m] per point
-  double d_normal = 800.0;      ///< [N·s/m]
-  double mu = 0.8;              ///< Coulomb friction coefficient
-  double k_tangent = 1e5;       ///< [N/m] of the anchor spring
-  double d_tangent = 800.0;     ///< [N·s/m]
+  double d_normal = 500.0;      ///< [N·s/m]
+  /// Coulomb coefficient of the cone at each point: SIMBICON's (Cartwheel-3D's
+  /// feet, 0.8). At the field's 0.4 — which the engines apply as a friction box
+  /// on up to four contacts per foot — single points slipped at heel strike and
+  /// push recovery fell to a third (libsoccerbiped/docs/experiments.md).
+  double mu = 0.8;
+  double k_tangent = 5e4;       ///< [N/m] of the anchor spring
+  double d_tangent = 300.0;     ///< [N·s/m]
 
   /// Throws DataError (source `source`, path = the field) for a negative or
   /// non-finite value, or a zero normal stiffness.
@@ -41,9 +47,9 @@ struct PenaltyPointMemory {
 Eigen::Vector3d penalty_contact_force(const PenaltyContactParams& params, const Eigen::Vector3d& p_W,
                                       const Eigen::Vector3d& v_W, PenaltyPointMemory* memory);
 
-/// Whether the normal spring-damper is integrated stably by an explicit step
-/// of dt [s] on a point carrying `mass` [kg]: ω·dt < 2 with ω = √(k/m), and
-/// the damping's d·dt/m < 2. (The loader warns when not.)
+/// Whether the normal and tangential spring-dampers are integrated stably by
+/// an explicit step of dt [s] on a point carrying `mass` [kg]: ω·dt < 2 with
+/// ω = √(k/m), and d·dt/m < 2, for each. (A run warns when not.)
 bool penalty_contact_stable(const PenaltyContactParams& params, double mass, double dt);
 
 }  // namespace soccerbiped

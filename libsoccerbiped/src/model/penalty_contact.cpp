@@ -1,4 +1,4 @@
-#include "soccerbiped/world/penalty_contact.hpp"
+#include "soccerbiped/model/penalty_contact.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -54,8 +54,8 @@ Eigen::Vector3d penalty_contact_force(const PenaltyContactParams& params, const 
 
 bool penalty_contact_stable(const PenaltyContactParams& params, double mass, double dt) {
   if (!(mass > 0.0) || !(dt > 0.0)) return false;
-  const double omega = std::sqrt(params.k_normal / mass);  // [rad/s]
-  return omega * dt < 2.0 && params.d_normal * dt / mass < 2.0;
+  const auto stable = [&](double k, double d) { return std::sqrt(k / mass) * dt < 2.0 && d * dt / mass < 2.0; };
+  return stable(params.k_normal, params.d_normal) && stable(params.k_tangent, params.d_tangent);
 }
 
 }  // namespace soccerbiped
