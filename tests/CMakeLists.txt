@@ -18,6 +18,7 @@ add_executable(soccerbiped_unit_tests
   unit/test_leg_ik.cpp
   unit/test_pd_servo.cpp
   unit/test_penalty_contact.cpp
+  unit/test_penalty_ground.cpp
   unit/test_registry.cpp
   unit/test_run_plot.cpp
   unit/test_soccer.cpp
@@ -68,6 +69,7 @@ target_link_libraries(soccerbiped_test_support PUBLIC soccerbiped_builtin_backen
 add_executable(soccerbiped_contract_tests
   contract/test_ball_contract.cpp
   contract/test_character_contract.cpp
+  contract/test_penalty_contract.cpp
   contract/test_torque_contract.cpp)
 target_link_libraries(soccerbiped_contract_tests PRIVATE soccerbiped_test_main soccerbiped_test_support)
 catch_discover_tests(soccerbiped_contract_tests TEST_PREFIX "contract: " PROPERTIES LABELS contract
@@ -75,7 +77,7 @@ catch_discover_tests(soccerbiped_contract_tests TEST_PREFIX "contract: " PROPERT
 
 # ---- scenario tests: the real controllers for seconds to minutes -----------
 add_executable(soccerbiped_scenario_tests scenario/test_walk_scenarios.cpp scenario/test_footstep_walk_scenarios.cpp
-               scenario/test_soccer_scenarios.cpp)
+               scenario/test_soccer_scenarios.cpp scenario/test_penalty_contact_scenarios.cpp)
 target_link_libraries(soccerbiped_scenario_tests PRIVATE soccerbiped_test_main soccerbiped_test_support)
 catch_discover_tests(soccerbiped_scenario_tests TEST_PREFIX "scenario: " PROPERTIES LABELS scenario)
 
@@ -124,6 +126,17 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
     "walk_duplicate_key.json: /schema: duplicate key 'schema'" --controller ${CMAKE_CURRENT_SOURCE_DIR}/cli/walk_duplicate_key.json)
   sb_cli_test("walk: dt too fine to finish" ${_w} 2 "--dt: 1e-09 s is finer than any use needs" --dt 1e-9)
   sb_cli_test("walk: unknown backend" ${_w} 2 "unknown backend \\(built: " --backend physx)
+  sb_cli_test("walk: unknown contact model" ${_w} 2 "--contact: springs: unknown contact model \\(expected engine or penalty\\)"
+    --contact springs)
+  sb_cli_test("walk: a negative penalty stiffness names file, path and value" ${_w} 2
+    "penalty_negative_stiffness.json: /penalty_contact/k_normal: must be > 0, got -100000"
+    --contact penalty --character ${CMAKE_CURRENT_SOURCE_DIR}/cli/penalty_negative_stiffness.json)
+  sb_cli_test("walk: a contact point outside its body names file, path and value" ${_w} 2
+    "penalty_point_outside.json: /bodies/0/contact_points/1: contact point \\(0.3, 0, -0.02\\) lies outside every shape of body 'sole'"
+    --contact penalty --character ${CMAKE_CURRENT_SOURCE_DIR}/cli/penalty_point_outside.json)
+  sb_cli_test("walk: --contact penalty on a character without contact points" ${_w} 2
+    "--contact: penalty: character 'biped90-no-points' has no contact points"
+    --contact penalty --duration 0.1 --character ${CMAKE_CURRENT_SOURCE_DIR}/cli/character_no_contact_points.json)
   sb_cli_test("walk: malformed push" ${_w} 2 "--push: 10,abc: 'abc' is not a number" --push 10,abc)
   sb_cli_test("walk: push with too few numbers" ${_w} 2 "expected 5 comma-separated numbers, got 3" --push 1,2,3)
   sb_cli_test("walk: push of zero duration" ${_w} 2 "duration must be > 0" --push 1,100,0,0,0)
@@ -177,6 +190,8 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
   set(_wp run --family walk-push --trials 2)
   sb_cli_test("eval: unknown family" ${_e} 2 "unknown family 'dribbel' \\(known: walk-push, push-bisect, footsteps, footsteps-width, footsteps-turn, footsteps-fresh, kick, kick-long, kick-aim, kick-distance, dribble, moving-ball\\)"
     run --family dribbel --trials 2)
+  sb_cli_test("eval: unknown contact model" ${_e} 2 "--contact: springs: unknown contact model"
+    run --family kick --trials 1 --contact springs)
   sb_cli_test("eval: zero trials" ${_e} 2 "--trials: must be > 0, got 0" run --family walk-push --trials 0)
   sb_cli_test("eval: negative trials" ${_e} 2 "--trials: must be > 0, got -3" run --family walk-push --trials -3)
   sb_cli_test("eval: too many trials" ${_e} 2 "--trials: must be <= 1000000" run --family walk-push --trials 2000000)

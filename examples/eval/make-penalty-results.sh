@@ -65,7 +65,7 @@ print("%.4f %.4f %d" % (r["mean_speed"], r["distance"] / max(1, r["steps_taken"]
       speeds+=("$speed") steps+=("$step") falls=$((falls + fell))
     done
     row+=$(awk -v a="${speeds[0]}" -v b="${speeds[1]}" -v c="${steps[0]}" -v d="${steps[1]}" -v f="$falls" 'BEGIN {
-      printf " | %.3f | %.3f | %.1f%% | %.3f | %.3f | %.1f%% | %d |", a, b, 100 * (b - a) / a, c, d, 100 * (d - c) / c, f }')
+      printf " | %.4f | %.4f | %+.2f%% | %.4f | %.4f | %+.2f%% | %d |", a, b, 100 * (b - a) / a, c, d, 100 * (d - c) / c, f }')
     agreement+=$'\n'"$row"
   done
 done

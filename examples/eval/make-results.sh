@@ -114,6 +114,16 @@ fi
     echo
     echo "$throughput"
   fi
+  # The penalty contact's figures come from make-penalty-results.sh (its own run).
+  penalty=$root/examples/eval/RESULTS-penalty-contact.md
+  if [ -f "$penalty" ]; then
+    echo
+    echo "### Penalty contact"
+    echo
+    echo "From [\`RESULTS-penalty-contact.md\`](RESULTS-penalty-contact.md) (\`bash examples/eval/make-penalty-results.sh\`):"
+    echo
+    sed -n '/^## Penalty contact/,/^## End/p' "$penalty" | sed '1d;$d' | sed 's/^### /#### /' | sed '/./,$!d'
+  fi
   # The soak is its own (longer) run: soak.sh writes RESULTS-soak.md; its
   # soundness table is carried over here.
   soak=$root/examples/eval/RESULTS-soak.md

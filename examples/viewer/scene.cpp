@@ -11,6 +11,7 @@ namespace {
 
 constexpr double kMinForce = 5.0;    // smaller contact forces get no arrow [N]
 constexpr double kPushScale = 0.002; // push arrow length per newton [m/N]
+constexpr double kContactDotRadius = 0.008;  // a penalty contact point's marker [m]
 
 void add_rectangle(const Eigen::Vector2d& o, const Eigen::Vector2d& u, const Eigen::Vector2d& v, Scene* s) {
   // The three sides of a box standing on the goal line: o ± u/2 to o ± u/2 + v.
@@ -97,7 +98,19 @@ Scene scene_from_run(ScenarioRun& run, const std::vector<Push>& pushes, const Sc
   }
   if (const Goal* goal = run.goal()) s.goal_boxes = goal->colliders();
   add_field_markings(run.goal(), &s);
-  if (o.forces) {
+  if (const PenaltyGround* ground = run.penalty_ground()) {
+    // The seed's contact points: lit where they touch, each with its own force.
+    for (const PenaltyPoint& p : ground->points()) {
+      const Eigen::Vector3d p_W = state.bodies[p.body].p_WB + state.bodies[p.body].q_WB * p.p_B;
+      Solid dot;
+      dot.p_W = p_W;
+      dot.half_extents = Eigen::Vector3d::Constant(kContactDotRadius);
+      dot.colour = p.memory.touching ? palette::kForce : palette::kMarker;
+      s.solids.push_back(dot);
+      if (o.forces && p.f_W.norm() >= kMinForce)
+        s.arrows.push_back({p_W, p_W + o.force_scale * p.f_W, palette::kForce, 0.008});
+    }
+  } else if (o.forces) {
     for (std::size_t b = 0; b < m.bodies.size(); ++b) {
       if (m.bodies[b].foot == FootSide::kNone) continue;
       const Eigen::Vector3d& f = state.bodies[b].contact.from_ground_W;

@@ -3,7 +3,9 @@
 //   real-time factor of a 60 s walk per engine,
 //   walk controller compute per control tick (SIMBICON and the footstep walk),
 //   engine step time with zero torques vs with the walk controller (either), and the
-//   two interleaved on the same walk as the library's overhead ratio.
+//   two interleaved on the same walk as the library's overhead ratio, and
+//   the walk's step with the engine's foot contact vs the penalty model (and
+//   the penalty model's own share of it).
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -11,6 +13,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <optional>
 
 #include <benchmark/benchmark.h>
 
@@ -21,6 +24,7 @@
 #include "soccerbiped/sim/scenario.hpp"
 #include "soccerbiped/sim/scenario_run.hpp"
 #include "soccerbiped/sim/report.hpp"
+#include "soccerbiped/world/penalty_ground.hpp"
 #include "soccerbiped_builtin_backends.hpp"
 
 using namespace soccerbiped;
@@ -56,8 +60,10 @@ struct Walking {
   CharacterState state;
   std::vector<Eigen::Vector3d> tau;
   WalkCommand command;
+  std::optional<PenaltyGround> ground;  // with --contact penalty
 
-  Walking(const std::string& backend, double warmup, Walk walk = Walk::kSimbicon)
+  Walking(const std::string& backend, double warmup, Walk walk = Walk::kSimbicon,
+          ContactModel contact = ContactModel::kEngine)
       : model(character_of(walk)),
         world(builtin_backends().create(backend)),
         controller(model, controller_of(walk), kDt),
@@ -66,6 +72,7 @@ struct Walking {
     CharacterPose pose = model.default_pose;
     pose.v_W = Eigen::Vector3d(0.4, 0.25, 0);
     id = world->add_character(model, pose);
+    if (contact == ContactModel::kPenalty) ground.emplace(world.get(), id, model);
     command.speed = 0.9;
     world->read_character_state(id, &state);
     for (int i = 0; i < static_cast<int>(warmup / kDt); ++i) tick(true);
@@ -75,8 +82,10 @@ struct Walking {
       controller.compute(state, command, memory, tau.data());
       world->add_joint_torques(id, tau.data(), static_cast<int>(tau.size()));
     }
+    if (ground) ground->apply(state);
     world->step(kDt);
     world->read_character_state(id, &state);
+    if (ground) ground->report_into(&state);
   }
 };
 
@@ -199,6 +208,39 @@ void BM_OverheadRatio(benchmark::State& state) {
   state.SetLabel(backend);
 }
 
+// range(0): the backend, range(1): the foot contact (0 engine, 1 penalty).
+// A whole control tick of the SIMBICON walk: controller, contact, step, read.
+void BM_StepByContact(benchmark::State& state) {
+  const auto contact = static_cast<ContactModel>(state.range(1));
+  auto w = std::make_unique<Walking>(backend_arg(state), 2.0, Walk::kSimbicon, contact);
+  for (auto _ : state) {
+    w->tick(true);
+    if (check_fall(default_character(), w->state).fell) {
+      state.PauseTiming();
+      w = std::make_unique<Walking>(backend_arg(state), 2.0, Walk::kSimbicon, contact);
+      state.ResumeTiming();
+    }
+  }
+  state.SetLabel(backend_arg(state) + ", " + contact_model_name(contact) + " contact");
+}
+
+// The penalty model alone: the ten points' law, forces handed to the world,
+// and the snapshot's contact filled in, on a walking state.
+void BM_PenaltyGroundTick(benchmark::State& state) {
+  Walking w(backend_arg(state), 2.0, Walk::kSimbicon, ContactModel::kPenalty);
+  for (auto _ : state) {
+    w.ground->apply(w.state);
+    w.ground->report_into(&w.state);
+    benchmark::DoNotOptimize(w.state.foot_grf_W.data());
+  }
+  state.SetLabel(backend_arg(state));
+}
+
+void backends_and_contacts(benchmark::internal::Benchmark* b) {
+  for (std::size_t i = 0; i < builtin_backends().names().size(); ++i)
+    for (int contact : {0, 1}) b->Args({static_cast<int>(i), contact});
+}
+
 void backends_args(benchmark::internal::Benchmark* b) {
   for (std::size_t i = 0; i < builtin_backends().names().size(); ++i) b->Arg(static_cast<int>(i));
 }
@@ -216,4 +258,6 @@ BENCHMARK(BM_ControllerTick)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StepWithController)->Apply(backends_and_walks)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StepZeroTorque)->Apply(backends_args)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OverheadRatio)->Apply(backends_args)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StepByContact)->Apply(backends_and_contacts)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PenaltyGroundTick)->Apply(backends_args)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

@@ -77,6 +77,56 @@ TEST_CASE("the data file on disk is the built-in default") {
   CHECK(m.total_mass() == d.total_mass());
 }
 
+TEST_CASE("the default feet carry the seed's penalty contact points: the sole's four corners and the toe") {
+  const CharacterModel& m = default_character();
+  for (const char* name : {"lFoot", "rFoot"}) {
+    const auto& points = m.bodies[m.body_index(name)].contact_points_B;
+    REQUIRE(points.size() == 4);
+    for (const Eigen::Vector3d& p : points) CHECK(p.z() == Approx(-0.033));  // the sole
+  }
+  CHECK(m.bodies[m.body_index("lToes")].contact_points_B.size() == 1);
+  CHECK(m.bodies[m.body_index("pelvis")].contact_points_B.empty());
+  CHECK(m.has_contact_points());
+  CHECK(m.penalty_contact.k_normal == 1e5);
+  CHECK(m.penalty_contact.mu == 0.8);
+}
+
+TEST_CASE("bad penalty contact data names file, path and value") {
+  const int foot = default_character().body_index("lFoot");
+  SECTION("a contact point outside its body's shapes") {
+    auto doc = biped_doc();
+    doc["bodies"][foot]["contact_points"][2] = {0.2, 0.0, -0.033};
+    CHECK_THAT(error_for(doc), Equals("biped90.json: /bodies/" + std::to_string(foot) +
+                                      "/contact_points/2: contact point (0.2, 0, -0.033) lies outside every shape of "
+                                      "body 'lFoot'"));
+  }
+  SECTION("a point just outside the tolerance is refused, one on the surface is taken") {
+    auto doc = biped_doc();
+    doc["bodies"][foot]["contact_points"][0] = {-0.09, -0.025, -0.0332};
+    CHECK_THAT(error_for(doc), Contains("lies outside every shape"));
+    doc["bodies"][foot]["contact_points"][0] = {-0.09, -0.025, -0.03305};
+    CHECK_NOTHROW(parse_character(doc.dump(), "biped90.json"));
+  }
+  SECTION("negative stiffness") {
+    auto doc = biped_doc();
+    doc["penalty_contact"]["k_normal"] = -1e5;
+    CHECK_THAT(error_for(doc), Equals("biped90.json: /penalty_contact/k_normal: must be > 0, got -100000"));
+    doc = biped_doc();
+    doc["penalty_contact"]["d_tangent"] = -3.0;
+    CHECK_THAT(error_for(doc), Equals("biped90.json: /penalty_contact/d_tangent: must be >= 0, got -3"));
+  }
+  SECTION("a misspelt law parameter") {
+    auto doc = biped_doc();
+    doc["penalty_contact"]["k_norma"] = 1e5;
+    CHECK_THAT(error_for(doc), Contains("/penalty_contact/k_norma"));
+  }
+  SECTION("a point that is not three numbers") {
+    auto doc = biped_doc();
+    doc["bodies"][foot]["contact_points"][1] = {0.0, 0.0};
+    CHECK_THAT(error_for(doc), StartsWith("biped90.json: /bodies/" + std::to_string(foot) + "/contact_points/1:"));
+  }
+}
+
 TEST_CASE("bad character data names file, path and reason") {
   SECTION("missing field") {
     auto doc = biped_doc();
