@@ -27,6 +27,7 @@ def commands(target, path, programs, backend):
     on = ["--backend", backend]
     if target == "character":
         return [[programs["walk"], *on, *SHORT, "--character", path],
+                [programs["walk"], *on, *SHORT, "--contact", "penalty", "--character", path],
                 [programs["kick"], *on, *SHORT, "--character", path]]
     if target == "walk":
         return [[programs["walk"], *on, *SHORT, "--controller", path],

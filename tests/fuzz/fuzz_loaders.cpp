@@ -17,6 +17,7 @@
 #include <functional>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,8 @@
 #include "soccerbiped/model/data_error.hpp"
 #include "soccerbiped/sim/trace_writer.hpp"
 #include "soccerbiped/soccer/soccer_controller_loader.hpp"
+#include "soccerbiped/world/penalty_ground.hpp"
+#include "recording_world.hpp"
 #include "state_builder.hpp"
 #include "trial_record.hpp"
 
@@ -73,6 +76,23 @@ void run_walk(const CharacterModel& model, const WalkControllerDef& def) {
   std::vector<Eigen::Vector3d> tau_W(model.joints.size(), Eigen::Vector3d::Zero());
   const WalkCommand command;
   for (int i = 0; i < kControlTicks; ++i) walk.compute(state, command, memory, tau_W.data());
+}
+
+// An accepted character's penalty contact on a standing state, sunk 2 mm:
+// the law's forces must stay finite whatever points and parameters got through.
+void run_penalty_ground(const CharacterModel& model) {
+  if (!model.has_contact_points()) return;
+  testing::RecordingWorld world;
+  const CharacterId id = world.add_character(model, model.default_pose);
+  PenaltyGround ground(&world, id, model);
+  CharacterState state = testing::StateBuilder(model).shift({0.0, 0.0, -0.002}).build();
+  for (int i = 0; i < kControlTicks; ++i) {
+    ground.apply(state);
+    ground.report_into(&state);
+  }
+  for (const PenaltyPoint& p : ground.points())
+    if (!p.f_W.allFinite()) throw std::logic_error("penalty ground: a non-finite force from an accepted character");
+  penalty_stability_warnings(model, kDt);
 }
 
 std::string fel_seed() {
@@ -125,6 +145,7 @@ std::vector<Target> targets() {
   out.push_back({"character", {default_character_json(), human_feet_character_json()}, [](const std::string& text) {
                    const CharacterModel model = parse_character(text, "fuzz-character.json");
                    run_walk(model, parse_walk_controller(default_walk_controller_json(), "walk.json", model));
+                   run_penalty_ground(model);
                  }});
   out.push_back({"walk", {default_walk_controller_json(), four_state_walk_controller_json()},
                  [&biped](const std::string& text) { run_walk(biped, parse_walk_controller(text, "fuzz-walk.json", biped)); }});

@@ -185,6 +185,14 @@ TEST_CASE("bad character data names file, path and reason") {
       CHECK(e.source() == "biped90.json");
     }
   }
+  SECTION("a joint anchor or a start position whose arithmetic would overflow") {
+    auto doc = biped_doc();
+    doc["joints"][6]["anchor_in_parent"][2] = -1e308;  // accepted once; the penalty law's depth became inf
+    CHECK_THAT(error_for(doc), Equals("biped90.json: /joints/6/anchor_in_parent: a coordinate beyond ±10 m of the body frame"));
+    doc = biped_doc();
+    doc["default_pose"]["root_position"][0] = 1e300;
+    CHECK_THAT(error_for(doc), Equals("biped90.json: /default_pose/root_position: a coordinate beyond ±10000 m of the field's origin"));
+  }
   SECTION("a misspelt field is named, not ignored") {
     auto doc = biped_doc();
     doc["bodies"][3]["mas"] = 2.0;

@@ -5,43 +5,13 @@
 #include "soccerbiped/model/character_loader.hpp"
 #include "soccerbiped/model/kinematics.hpp"
 #include "soccerbiped/world/penalty_ground.hpp"
+#include "recording_world.hpp"
 
 using namespace soccerbiped;
+using soccerbiped::testing::RecordingWorld;
 using Catch::Matchers::Contains;
 
 namespace {
-
-// Remembers the ground-contact switches and the forces it is given.
-class RecordingWorld final : public World {
- public:
-  struct Force { int body; Eigen::Vector3d f_W, p_W; };
-  std::vector<std::pair<int, bool>> ground_switches;
-  std::vector<Force> forces;
-  CharacterModel model;
-  WorldConfig world_config;
-
-  std::string backend_name() const override { return "recording"; }
-  const WorldConfig& config() const override { return world_config; }
-  CharacterId add_character(const CharacterModel& m, const CharacterPose&) override {
-    model = m;
-    return CharacterId{0};
-  }
-  BallId add_ball(const BallParams&, const BallState&) override { return BallId{0}; }
-  BoxId add_static_box(const StaticBox&) override { return BoxId{0}; }
-  void add_joint_torques(CharacterId, const Eigen::Vector3d*, int) override {}
-  void add_body_force(CharacterId, int, const Eigen::Vector3d&) override {}
-  void add_body_force_at(CharacterId, int body, const Eigen::Vector3d& f_W, const Eigen::Vector3d& p_W) override {
-    forces.push_back({body, f_W, p_W});
-  }
-  void set_ground_contact(CharacterId, int body, bool enabled) override { ground_switches.emplace_back(body, enabled); }
-  void set_ball_state(BallId, const BallState&) override {}
-  void step(double) override {}
-  void read_character_state(CharacterId, CharacterState*) const override {}
-  BallState ball_state(BallId) const override { return {}; }
-  const CharacterModel& character_model(CharacterId) const override { return model; }
-  double time() const override { return 0.0; }
-  std::int64_t steps() const override { return 0; }
-};
 
 // The default biped in its default pose, lowered by `sink` [m] below where
 // its lowest contact point touches the plane, moving at v_W.
@@ -125,6 +95,15 @@ TEST_CASE("penalty ground: a character without contact points is refused by name
   RecordingWorld world;
   const CharacterId id = world.add_character(m, m.default_pose);
   CHECK_THROWS_WITH(PenaltyGround(&world, id, m), Contains("character 'biped90' has no contact points"));
+}
+
+TEST_CASE("penalty ground: a backend that cannot keep a body off its ground is named", "[penalty]") {
+  const CharacterModel& m = default_character();
+  RecordingWorld world;
+  world.can_switch = false;  // World::set_ground_contact's default, as a backend written before it
+  const CharacterId id = world.add_character(m, m.default_pose);
+  CHECK_THROWS_WITH(PenaltyGround(&world, id, m),
+                    Contains("--contact: recording: this backend cannot switch off a body's ground contact"));
 }
 
 TEST_CASE("penalty ground: a law too stiff for the step is warned about per foot", "[penalty]") {

@@ -29,6 +29,9 @@ constexpr double kMinMass = 1e-4, kMaxMass = 1e5;            // [kg]
 constexpr double kMinInertia = 1e-10, kMaxInertia = 1e5;     // [kg·m²]
 constexpr double kMinRadius = 1e-4, kMaxRadius = 10.0;       // [m]
 constexpr double kMaxShapeOffset = 10.0;                     // |coordinate| in the body frame [m]
+// Where a character may start [m]: far beyond any field, short of positions
+// whose arithmetic overflows.
+constexpr double kMaxRootOffset = 1e4;
 // A penalty contact point must lie in one of its body's shapes: on a box's
 // corner or a sphere's lowest point, to this much [m].
 constexpr double kContactPointTolerance = 1e-4;
@@ -128,8 +131,10 @@ JointDef read_joint(const JsonNode& node, const CharacterModel& model) {
   if (j.child < 0) node.at("child").fail(fmt::format("unknown child body '{}'", child));
   if (j.child == j.parent) node.at("child").fail("a joint cannot connect a body to itself");
 
-  j.anchor_P = node.at("anchor_in_parent").vec3();
-  j.anchor_C = node.at("anchor_in_child").vec3();
+  // Bounded as shapes are: a joint 1e308 m from its body overflows every
+  // position computed from it (the fuzzer found it through the penalty law).
+  j.anchor_P = shape_point(node.at("anchor_in_parent"));
+  j.anchor_C = shape_point(node.at("anchor_in_child"));
 
   const JsonNode axes = node.at("axes");
   const int dof = j.dof();
@@ -232,6 +237,8 @@ void read_default_pose(const JsonNode& node, CharacterModel* model) {
   pose = CharacterPose{};
   pose.joint_coordinates.assign(model->joints.size(), Eigen::Vector3d::Zero());
   pose.p_WR = node.at("root_position").vec3();
+  if (pose.p_WR.cwiseAbs().maxCoeff() > kMaxRootOffset)
+    node.at("root_position").fail(fmt::format("a coordinate beyond ±{} m of the field's origin", kMaxRootOffset));
   if (node.has("root_orientation")) {
     const JsonNode q = node.at("root_orientation");
     q.array_size(4);
