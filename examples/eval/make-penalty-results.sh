@@ -47,25 +47,27 @@ tables=$("$evaluate" merge "${files[@]}" --out "$work/all.jsonl")
 # length, and the ODE–Bullet difference of each.
 walks=("default 120 s|--duration 120" "4-state 120 s|--duration 120 --controller libsoccerbiped/data/controllers/walk4.json"
        "0.5 m/s 40 s|--duration 40 --speed 0.5" "1.0 m/s 40 s|--duration 40 --speed 1.0" "1.3 m/s 40 s|--duration 40 --speed 1.3")
-agreement="| walk | contact | ode speed [m/s] | bullet speed [m/s] | Δ speed | ode step [m] | bullet step [m] | Δ step | falls |"$'\n'
-agreement+="|---|---|---|---|---|---|---|---|---|"
+agreement="| walk | contact | ode speed [m/s] | bullet speed [m/s] | Δ speed | ode step [m] | bullet step [m] | Δ step | ends apart [m] | falls |"$'\n'
+agreement+="|---|---|---|---|---|---|---|---|---|---|"
 for w in "${walks[@]}"; do
   label=${w%%|*}
   read -r -a args <<< "${w#*|}"
   for contact in engine penalty; do
     row="| $label | $contact"
-    speeds=() steps=() falls=0
+    speeds=() steps=() ends=() falls=0
     for backend in ode bullet; do
       (cd "$root" && "$walk" --backend "$backend" --contact "$contact" "${args[@]}" --report "$work/walk.json" >/dev/null 2>&1) || true
-      read -r speed step fell < <(python3 -c '
+      read -r speed step end_x end_y fell < <(python3 -c '
 import json, sys
 b = json.load(open(sys.argv[1]))
 r = b["biped"]
-print("%.4f %.4f %d" % (r["mean_speed"], r["distance"] / max(1, r["steps_taken"]), b["fell"]))' "$work/walk.json")
-      speeds+=("$speed") steps+=("$step") falls=$((falls + fell))
+print("%.4f %.4f %.6f %.6f %d" % (r["mean_speed"], r["distance"] / max(1, r["steps_taken"]), r["end"][0], r["end"][1], b["fell"]))' "$work/walk.json")
+      speeds+=("$speed") steps+=("$step") ends+=("$end_x" "$end_y") falls=$((falls + fell))
     done
-    row+=$(awk -v a="${speeds[0]}" -v b="${speeds[1]}" -v c="${steps[0]}" -v d="${steps[1]}" -v f="$falls" 'BEGIN {
-      printf " | %.4f | %.4f | %+.2f%% | %.4f | %.4f | %+.2f%% | %d |", a, b, 100 * (b - a) / a, c, d, 100 * (d - c) / c, f }')
+    row+=$(awk -v a="${speeds[0]}" -v b="${speeds[1]}" -v c="${steps[0]}" -v d="${steps[1]}" -v f="$falls" \
+      -v x0="${ends[0]}" -v y0="${ends[1]}" -v x1="${ends[2]}" -v y1="${ends[3]}" 'BEGIN {
+      printf " | %.4f | %.4f | %+.2f%% | %.4f | %.4f | %+.2f%% | %.3f | %d |", a, b, 100 * (b - a) / a, c, d,
+             100 * (d - c) / c, sqrt((x1 - x0) ^ 2 + (y1 - y0) ^ 2), f }')
     agreement+=$'\n'"$row"
   done
 done
@@ -90,8 +92,9 @@ done
   echo
   echo "### ODE against Bullet on the same walks"
   echo
-  echo "Mean speed and step length (distance over footsteps) of \`soccerbiped-walk\` on each engine, and the"
-  echo "Bullet−ODE difference relative to ODE, with the engines' own contact and with the penalty model."
+  echo "Mean speed and step length (distance over footsteps) of \`soccerbiped-walk\` on each engine, the"
+  echo "Bullet−ODE difference relative to ODE, and how far apart the two engines' walks end (the COM), with the"
+  echo "engines' own contact and with the penalty model."
   echo
   echo "$agreement"
   echo
