@@ -70,6 +70,7 @@ add_executable(soccerbiped_contract_tests
   contract/test_ball_contract.cpp
   contract/test_character_contract.cpp
   contract/test_penalty_contract.cpp
+  contract/test_world_rules_contract.cpp
   contract/test_torque_contract.cpp)
 target_link_libraries(soccerbiped_contract_tests PRIVATE soccerbiped_test_main soccerbiped_test_support)
 catch_discover_tests(soccerbiped_contract_tests TEST_PREFIX "contract: " PROPERTIES LABELS contract

@@ -5,6 +5,24 @@
 /// A world holds a ground plane, characters, balls and static boxes. A control
 /// tick is: read_character_state → (controller) → apply_joint_torques → step.
 /// Forces and torques added between two steps act during the next step only.
+///
+/// The rules every backend keeps (the contract suite in tests/contract checks
+/// them on each one):
+/// - Step: step(dt) integrates once; afterwards the poses and twists are those
+///   at the end of the step, and the contact forces are those that acted
+///   during it (ContactForces: summed per body, by the kind on the other side).
+/// - A touch: `touches_*` is true when a contact with that partner existed
+///   during the step — a contact point (penetration, or an impulse at a resting
+///   distance) — even where its force was zero.
+/// - Pairs: which ContactMaterial applies to which pair of object kinds is
+///   contact_material() (world/contact_rules.hpp). A character's own bodies
+///   never touch each other; static boxes and the ground never touch. Ball–
+///   ground friction is isotropic (along the slip, not a box on world axes).
+/// - Rolling resistance: the backend adds rolling_resistance_torque()
+///   (model/ball.hpp) to each ball before each step, from the ground's normal
+///   force on it during the previous step.
+/// - Bodies may be added between any two steps (a ball released mid-run) and
+///   behave as if added at the start.
 
 #include <cstdint>
 #include <memory>
