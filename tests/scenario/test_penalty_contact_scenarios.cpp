@@ -93,8 +93,9 @@ TEST_CASE("penalty contact: stepping in place, the feet carry the weight within 
 
 TEST_CASE("penalty contact: the engines driven by one law walk alike", "[scenario][penalty]") {
   // The default walk, 60 s: mean speed and step length on every engine
-  // within 1% of each other (measured: 0.1%; with the engines' own contact
-  // the step lengths differ by 0.5%, RESULTS-penalty-contact.md).
+  // within 1% of each other (measured over 120 s: equal to 0.01%, the walks
+  // ending 1 mm apart; with the engines' own contact the step lengths differ
+  // by 0.4% and the walks end 0.16 m apart, RESULTS-penalty-contact.md).
   std::map<std::string, ScenarioReport> reports;
   for (const std::string& backend : backend_names()) reports.emplace(backend, run_scenario(penalty_walk(backend, 60.0), backends()));
   const ScenarioReport& first = reports.begin()->second;
