@@ -1,19 +1,20 @@
 #!/usr/bin/env bash
 # Regenerates examples/eval/RESULTS-penalty-contact.md: the seed's penalty
-# foot contact (--contact penalty) on every built engine — the walk-push and
-# kick families, and how closely ODE and Bullet agree on the same walks with
+# foot contact (--contact penalty) on every built engine — the walk-push,
+# kick and dribble families, and how closely ODE and Bullet agree on the same walks with
 # each contact model — then carries its summary into RESULTS.md's "Penalty
 # contact" section (make-results.sh carries it the same way).
 #
 #   bash examples/eval/make-penalty-results.sh [BUILD_DIR]     (default: build)
 #
-# Knobs (environment): WALK_PUSH_TRIALS (40), KICK_TRIALS (50), SEED (1), JOBS (nproc).
+# Knobs (environment): WALK_PUSH_TRIALS (40), KICK_TRIALS (50), DRIBBLE_TRIALS (50), SEED (1), JOBS (nproc).
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build=$(realpath -m "${1:-$root/build}")
 walk_push_trials=${WALK_PUSH_TRIALS:-40}
 kick_trials=${KICK_TRIALS:-50}
+dribble_trials=${DRIBBLE_TRIALS:-50}
 seed=${SEED:-1}
 jobs=${JOBS:-$(nproc)}
 results=$root/examples/eval/RESULTS-penalty-contact.md
@@ -41,6 +42,7 @@ run_family() {  # family trials
 }
 run_family walk-push "$walk_push_trials"
 run_family kick "$kick_trials"
+run_family dribble "$dribble_trials"
 tables=$("$evaluate" merge "${files[@]}" --out "$work/all.jsonl")
 
 # The same walks on both engines with each contact model: mean speed and step
