@@ -110,8 +110,10 @@ import re, sys
 main_path, penalty_path = sys.argv[1], sys.argv[2]
 text = open(main_path).read()
 body = open(penalty_path).read().split("## Penalty contact\n", 1)[1].split("\n## End", 1)[0].strip("\n")
+# Its headings one level down, so that the section ends at RESULTS.md's next "### ".
+body = ("\n" + body).replace("\n### ", "\n#### ").lstrip("\n")
 section = ("### Penalty contact\n\nFrom [`RESULTS-penalty-contact.md`](RESULTS-penalty-contact.md) "
-           "(`bash examples/eval/make-penalty-results.sh`):\n\n" + body.replace("\n### ", "\n#### ") + "\n")
+           "(`bash examples/eval/make-penalty-results.sh`):\n\n" + body + "\n")
 text = re.sub(r"\n### Penalty contact\n.*?(?=\n### |\Z)", "", text, flags=re.S)
 if "\n### Soak\n" in text:
     text = text.replace("\n### Soak\n", "\n" + section + "\n### Soak\n", 1)
