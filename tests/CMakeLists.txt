@@ -62,7 +62,8 @@ if(Python3_FOUND)
 endif()
 
 # ---- backend contract suite: the same tests on every built backend -------
-add_library(soccerbiped_test_support STATIC support/test_backends.cpp support/test_models.cpp support/footstep_misses.cpp)
+add_library(soccerbiped_test_support STATIC support/test_backends.cpp support/test_models.cpp support/footstep_misses.cpp
+  support/ball_drop.cpp)
 target_include_directories(soccerbiped_test_support PUBLIC support)
 target_link_libraries(soccerbiped_test_support PUBLIC soccerbiped_builtin_backends)
 

@@ -10,6 +10,7 @@
 
 #include "soccerbiped/model/ball.hpp"
 #include "soccerbiped/world/engine_error.hpp"
+#include "ball_drop.hpp"
 #include "test_backends.hpp"
 
 using namespace soccerbiped;
@@ -23,22 +24,7 @@ constexpr double kDt = 1.0 / 2000.0;
 // Height of the ball's lowest point at the top of its first bounce [m].
 double first_bounce_height(const std::string& backend, double drop_height) {
   auto world = backends().create(backend);
-  BallParams params;
-  BallState s0;
-  s0.p_WBl = Eigen::Vector3d(0, 0, drop_height + params.radius);
-  const BallId ball = world->add_ball(params, s0);
-  bool bounced = false;
-  double apex = 0.0;
-  for (int i = 0; i < 20000; ++i) {
-    world->step(kDt);
-    const BallState s = world->ball_state(ball);
-    if (!bounced && s.v_WBl.z() > 0.0) bounced = true;
-    if (bounced) {
-      apex = std::max(apex, s.p_WBl.z());
-      if (s.v_WBl.z() < 0.0) break;
-    }
-  }
-  return apex - params.radius;
+  return soccerbiped::testing::first_bounce_height(*world, drop_height);
 }
 
 struct Roll {

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "soccerbiped/model/ball.hpp"
+#include "ball_drop.hpp"
 #include "test_backends.hpp"
 #include "test_models.hpp"
 
@@ -21,20 +22,7 @@ constexpr double kDt = 1.0 / 2000.0;
 double bounce_apex(const std::string& backend, int steps_before) {
   auto world = backends().create(backend);
   for (int i = 0; i < steps_before; ++i) world->step(kDt);
-  const BallParams params;
-  BallState s0;
-  s0.p_WBl = Eigen::Vector3d(0.3, -0.2, 1.0 + params.radius);
-  const BallId ball = world->add_ball(params, s0);
-  bool bounced = false;
-  double apex = 0.0;
-  for (int i = 0; i < 8000; ++i) {
-    world->step(kDt);
-    const BallState s = world->ball_state(ball);
-    bounced |= s.v_WBl.z() > 0.0;
-    if (bounced) apex = std::max(apex, s.p_WBl.z() - params.radius);
-    if (bounced && s.v_WBl.z() < 0.0) break;
-  }
-  return apex;
+  return soccerbiped::testing::first_bounce_height(*world, 1.0, 0.3, -0.2);
 }
 
 }  // namespace
