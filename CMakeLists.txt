@@ -4,6 +4,7 @@ project(SoccerBiped VERSION 0.1.0 LANGUAGES CXX
 
 option(SOCCERBIPED_WITH_ODE "Build the ODE backend (Debian: libode-dev)" ON)
 option(SOCCERBIPED_WITH_BULLET "Build the Bullet backend (Debian: libbullet-dev)" ON)
+option(SOCCERBIPED_WITH_MUJOCO "Build the MuJoCo backend (Debian: libmujoco-dev)" ON)
 option(SOCCERBIPED_BUILD_EXAMPLES "Build the example programs" ON)
 option(SOCCERBIPED_BUILD_TESTS "Build the tests" ON)
 # The viewer (examples/viewer) is optional: ON by default when its libraries are found.
@@ -54,6 +55,11 @@ if(SOCCERBIPED_WITH_BULLET)
   add_subdirectory(backends/bullet)
   list(APPEND SOCCERBIPED_BUILT_COMPONENTS bullet)
 endif()
+if(SOCCERBIPED_WITH_MUJOCO)
+  soccerbiped_find_mujoco(FATAL)
+  add_subdirectory(backends/mujoco)
+  list(APPEND SOCCERBIPED_BUILT_COMPONENTS mujoco)
+endif()
 
 # Every built backend, for the example programs and the tests.
 configure_file(cmake/builtin_backends.hpp.in
@@ -62,7 +68,8 @@ add_library(soccerbiped_builtin_backends INTERFACE)
 target_include_directories(soccerbiped_builtin_backends INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(soccerbiped_builtin_backends INTERFACE SoccerBiped::core
   $<$<BOOL:${SOCCERBIPED_WITH_ODE}>:SoccerBiped::ode>
-  $<$<BOOL:${SOCCERBIPED_WITH_BULLET}>:SoccerBiped::bullet>)
+  $<$<BOOL:${SOCCERBIPED_WITH_BULLET}>:SoccerBiped::bullet>
+  $<$<BOOL:${SOCCERBIPED_WITH_MUJOCO}>:SoccerBiped::mujoco>)
 
 if(SOCCERBIPED_BUILD_EXAMPLES OR SOCCERBIPED_BUILD_TESTS)
   add_subdirectory(examples/support)

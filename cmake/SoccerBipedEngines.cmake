@@ -5,6 +5,7 @@
 #
 #   soccerbiped_find_ode([FATAL])     -> SoccerBiped::engine_ode
 #   soccerbiped_find_bullet([FATAL])  -> SoccerBiped::engine_bullet (double precision)
+#   soccerbiped_find_mujoco([FATAL])  -> SoccerBiped::engine_mujoco
 #
 # Without FATAL a missing engine leaves the target undefined and sets
 # SOCCERBIPED_<ENGINE>_ERROR to the reason.
@@ -64,4 +65,26 @@ function(soccerbiped_find_bullet)
     INTERFACE_INCLUDE_DIRECTORIES "${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR}"
     INTERFACE_COMPILE_DEFINITIONS "${_defs}"
     INTERFACE_LINK_LIBRARIES "${_libs}")
+endfunction()
+
+function(soccerbiped_find_mujoco)
+  if(TARGET SoccerBiped::engine_mujoco)
+    return()
+  endif()
+  # Header and library directly: Debian's mujocoConfig.cmake names an include
+  # directory of qhull that libmujoco-dev does not install.
+  find_path(SB_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+  find_library(SB_MUJOCO_LIBRARY NAMES mujoco)
+  if(NOT SB_MUJOCO_INCLUDE_DIR OR NOT SB_MUJOCO_LIBRARY)
+    set(_msg "MuJoCo (mujoco/mujoco.h, libmujoco) not found. Install the Debian package 'libmujoco-dev', or configure with -DSOCCERBIPED_WITH_MUJOCO=OFF.")
+    if("FATAL" IN_LIST ARGN)
+      message(FATAL_ERROR "${_msg}")
+    endif()
+    set(SOCCERBIPED_MUJOCO_ERROR "${_msg}" PARENT_SCOPE)
+    return()
+  endif()
+  add_library(SoccerBiped::engine_mujoco INTERFACE IMPORTED GLOBAL)
+  set_target_properties(SoccerBiped::engine_mujoco PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES "${SB_MUJOCO_INCLUDE_DIR}"
+    INTERFACE_LINK_LIBRARIES "${SB_MUJOCO_LIBRARY}")
 endfunction()

@@ -10,6 +10,7 @@ packages=(
   nlohmann-json3-dev                 # nlohmann_json: data files (core)
   libode-dev                         # ODE 0.16 backend
   libbullet-dev libbullet-extras-dev # Bullet 3.24 backend (double precision)
+  libmujoco-dev                      # MuJoCo 2.2 backend
   catch2                             # Catch2 v2: tests
   libcli11-dev                       # CLI11: example command lines
   libbenchmark-dev                   # Google Benchmark: tests/benchmarks
