@@ -5,6 +5,7 @@ project(SoccerBiped VERSION 0.1.0 LANGUAGES CXX
 option(SOCCERBIPED_WITH_ODE "Build the ODE backend (Debian: libode-dev)" ON)
 option(SOCCERBIPED_WITH_BULLET "Build the Bullet backend (Debian: libbullet-dev)" ON)
 option(SOCCERBIPED_WITH_MUJOCO "Build the MuJoCo backend (Debian: libmujoco-dev)" ON)
+option(SOCCERBIPED_WITH_CONTRACT "Build the backend contract kit SoccerBiped::contract (Debian: catch2)" ON)
 option(SOCCERBIPED_BUILD_EXAMPLES "Build the example programs" ON)
 option(SOCCERBIPED_BUILD_TESTS "Build the tests" ON)
 # The viewer (examples/viewer) is optional: ON by default when its libraries are found.
@@ -59,6 +60,11 @@ if(SOCCERBIPED_WITH_MUJOCO)
   soccerbiped_find_mujoco(FATAL)
   add_subdirectory(backends/mujoco)
   list(APPEND SOCCERBIPED_BUILT_COMPONENTS mujoco)
+endif()
+
+if(SOCCERBIPED_WITH_CONTRACT)
+  add_subdirectory(contract)
+  list(APPEND SOCCERBIPED_BUILT_COMPONENTS contract)
 endif()
 
 # Every built backend, for the example programs and the tests.

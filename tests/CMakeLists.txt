@@ -62,18 +62,14 @@ if(Python3_FOUND)
 endif()
 
 # ---- backend contract suite: the same tests on every built backend -------
-add_library(soccerbiped_test_support STATIC support/test_backends.cpp support/test_models.cpp support/footstep_misses.cpp
-  support/ball_drop.cpp)
-target_include_directories(soccerbiped_test_support PUBLIC support)
-target_link_libraries(soccerbiped_test_support PUBLIC soccerbiped_builtin_backends)
+# (The small test models and the ball drop are the contract kit's; shared here.)
+add_library(soccerbiped_test_support STATIC support/test_backends.cpp support/footstep_misses.cpp)
+target_include_directories(soccerbiped_test_support PUBLIC support ${PROJECT_SOURCE_DIR}/contract/src/support)
+target_link_libraries(soccerbiped_test_support PUBLIC soccerbiped_builtin_backends SoccerBiped::contract)
 
-add_executable(soccerbiped_contract_tests
-  contract/test_ball_contract.cpp
-  contract/test_character_contract.cpp
-  contract/test_penalty_contract.cpp
-  contract/test_world_rules_contract.cpp
-  contract/test_torque_contract.cpp)
-target_link_libraries(soccerbiped_contract_tests PRIVATE soccerbiped_test_main soccerbiped_test_support)
+# The installed kit (contract/) run on every built backend.
+add_executable(soccerbiped_contract_tests contract/main.cpp)
+target_link_libraries(soccerbiped_contract_tests PRIVATE soccerbiped_test_support)
 catch_discover_tests(soccerbiped_contract_tests TEST_PREFIX "contract: " PROPERTIES LABELS contract
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp")
 
@@ -90,6 +86,7 @@ if(SOCCERBIPED_PACKAGE_TEST)
     COMMAND ${CMAKE_COMMAND}
       -DSB_BUILD_DIR=${PROJECT_BINARY_DIR}
       -DSB_CONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package/consumer
+      -DSB_KIT_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package/contract_kit
       -DSB_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package
       -DSB_COMPONENTS=${_sb_components}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer_test.cmake)

@@ -2,7 +2,13 @@
 # out-of-tree consumer against it and run it; then check that asking for a
 # component this installation lacks fails at configure time with a clear message.
 #
-# Inputs: SB_BUILD_DIR, SB_CONSUMER_DIR, SB_WORK_DIR, SB_COMPONENTS (comma-separated).
+# Then, when the contract kit was built, a user's own backend (tests/package/
+# contract_kit) runs the installed kit: it must pass as is and fail with its
+# joint torques reversed.
+#
+# Inputs: SB_BUILD_DIR, SB_CONSUMER_DIR, SB_KIT_DIR, SB_WORK_DIR, SB_COMPONENTS (comma-separated).
+
+cmake_policy(SET CMP0057 NEW)  # if(... IN_LIST ...)
 
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -23,6 +29,26 @@ run(${CMAKE_COMMAND} -S ${SB_CONSUMER_DIR} -B ${SB_WORK_DIR}/consumer
     -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release "-DSB_COMPONENTS=${components}")
 run(${CMAKE_COMMAND} --build ${SB_WORK_DIR}/consumer)
 run(${SB_WORK_DIR}/consumer/consumer)
+
+if("contract" IN_LIST wanted AND "ode" IN_LIST wanted)
+  run(${CMAKE_COMMAND} -S ${SB_KIT_DIR} -B ${SB_WORK_DIR}/kit -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+  run(${CMAKE_COMMAND} --build ${SB_WORK_DIR}/kit)
+  set(kit ${SB_WORK_DIR}/kit/my_backend_contract)
+  execute_process(COMMAND ${kit} good RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "All tests passed \\([0-9]+ assertions in ([0-9]+) test cases\\)")
+    message(FATAL_ERROR "the contract kit failed on a faithful backend (${rc}):\n${out}\n${err}")
+  endif()
+  if(CMAKE_MATCH_1 LESS 20)
+    message(FATAL_ERROR "the installed kit ran only ${CMAKE_MATCH_1} checks:\n${out}")
+  endif()
+  message("contract kit on a user backend: ${CMAKE_MATCH_1} checks passed")
+  execute_process(COMMAND ${kit} reversed "a positive torque about each documented joint axis turns the child positively"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc EQUAL 0 OR NOT out MATCHES "my-ode")
+    message(FATAL_ERROR "the contract kit passed a backend that reverses joint torques (${rc}):\n${out}")
+  endif()
+  message("contract kit on a backend with reversed torques: failed, as it must")
+endif()
 
 # A component that was not built must fail at configure time, naming it.
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SB_CONSUMER_DIR} -B ${SB_WORK_DIR}/missing

@@ -18,6 +18,9 @@
 #ifdef CONSUMER_HAS_BULLET
 #include <soccerbiped/bullet/bullet_backend.hpp>
 #endif
+#ifdef CONSUMER_HAS_MUJOCO
+#include <soccerbiped/mujoco/mujoco_backend.hpp>
+#endif
 
 // The README's loop: 2 s of walking; true if the pelvis stays up and the COM moves on.
 bool walks(soccerbiped::World& world, const soccerbiped::CharacterModel& biped) {
@@ -52,6 +55,9 @@ int main() {
   BackendRegistry registry;
 #ifdef CONSUMER_HAS_ODE
   ode::register_backend(registry);
+#endif
+#ifdef CONSUMER_HAS_MUJOCO
+  mujoco::register_backend(registry);
 #endif
 #ifdef CONSUMER_HAS_BULLET
   bullet::register_backend(registry);

@@ -9,12 +9,12 @@
 
 #include "soccerbiped/model/character_loader.hpp"
 #include "soccerbiped/model/kinematics.hpp"
-#include "test_backends.hpp"
+#include "contract_backends.hpp"
 #include "test_models.hpp"
 
 using namespace soccerbiped;
-using soccerbiped::testing::backend_names;
-using soccerbiped::testing::backends;
+using soccerbiped::contract::backend_names;
+using soccerbiped::contract::backends;
 
 namespace {
 
@@ -158,3 +158,7 @@ TEST_CASE("the same run twice in one process gives bit-identical snapshots") {
   // And the run did something: the push moved the character.
   CHECK(a.bodies[0].v_WB.norm() + (a.bodies[0].p_WB - default_character().default_pose.p_WR).norm() > 1e-3);
 }
+
+namespace soccerbiped::contract::anchors {
+int character() { return 1; }
+}  // namespace soccerbiped::contract::anchors

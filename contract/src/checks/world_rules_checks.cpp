@@ -6,12 +6,12 @@
 
 #include "soccerbiped/model/ball.hpp"
 #include "ball_drop.hpp"
-#include "test_backends.hpp"
+#include "contract_backends.hpp"
 #include "test_models.hpp"
 
 using namespace soccerbiped;
-using soccerbiped::testing::backend_names;
-using soccerbiped::testing::backends;
+using soccerbiped::contract::backend_names;
+using soccerbiped::contract::backends;
 
 namespace {
 
@@ -75,3 +75,7 @@ TEST_CASE("a ball added mid-run bounces as one added at the start") {
   CHECK(at_start > 0.2);  // a bounce, not a thud
   CHECK(mid_run == Approx(at_start).epsilon(0.01));
 }
+
+namespace soccerbiped::contract::anchors {
+int world_rules() { return 1; }
+}  // namespace soccerbiped::contract::anchors

@@ -11,11 +11,11 @@
 #include "soccerbiped/model/ball.hpp"
 #include "soccerbiped/world/engine_error.hpp"
 #include "ball_drop.hpp"
-#include "test_backends.hpp"
+#include "contract_backends.hpp"
 
 using namespace soccerbiped;
-using soccerbiped::testing::backend_names;
-using soccerbiped::testing::backends;
+using soccerbiped::contract::backend_names;
+using soccerbiped::contract::backends;
 
 namespace {
 
@@ -228,3 +228,7 @@ TEST_CASE("a state that has left the numbers never ends the process: step return
     }
   }
 }
+
+namespace soccerbiped::contract::anchors {
+int ball() { return 1; }
+}  // namespace soccerbiped::contract::anchors

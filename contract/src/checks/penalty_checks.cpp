@@ -8,12 +8,12 @@
 
 #include "soccerbiped/model/character_loader.hpp"
 #include "soccerbiped/world/penalty_ground.hpp"
-#include "test_backends.hpp"
+#include "contract_backends.hpp"
 #include "test_models.hpp"
 
 using namespace soccerbiped;
-using soccerbiped::testing::backend_names;
-using soccerbiped::testing::backends;
+using soccerbiped::contract::backend_names;
+using soccerbiped::contract::backends;
 
 namespace {
 
@@ -96,3 +96,7 @@ TEST_CASE("a dropped foot box settles at the depth the penalty stiffness predict
     CHECK(d == Approx(depth.begin()->second).epsilon(0.02));
   }
 }
+
+namespace soccerbiped::contract::anchors {
+int penalty() { return 1; }
+}  // namespace soccerbiped::contract::anchors

@@ -8,12 +8,12 @@
 
 #include "soccerbiped/model/character_loader.hpp"
 #include "soccerbiped/model/kinematics.hpp"
-#include "test_backends.hpp"
+#include "contract_backends.hpp"
 #include "test_models.hpp"
 
 using namespace soccerbiped;
-using soccerbiped::testing::backend_names;
-using soccerbiped::testing::backends;
+using soccerbiped::contract::backend_names;
+using soccerbiped::contract::backends;
 
 namespace {
 
@@ -220,3 +220,7 @@ TEST_CASE("a force at a point of a body pushes its COM and turns it about the CO
   CHECK(std::abs(s.bodies[0].w_WB.x()) < 1e-6);
   CHECK(std::abs(s.bodies[0].w_WB.z()) < 1e-6);
 }
+
+namespace soccerbiped::contract::anchors {
+int torque() { return 1; }
+}  // namespace soccerbiped::contract::anchors
