@@ -37,13 +37,13 @@ catch_discover_tests(soccerbiped_unit_tests TEST_PREFIX "unit: " PROPERTIES LABE
 add_test(NAME "layers: no include crosses a layer the wrong way"
   COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
 # The check itself, on a fixture tree with one wrong include of each kind.
-add_test(NAME "layers: the check names an upward include, an engine header in the core and a backend reading control"
+add_test(NAME "layers: the check names an upward include, an engine header in the core or an example, and a backend reading control"
   COMMAND ${CMAKE_COMMAND} -DPROGRAM=${CMAKE_COMMAND}
     "-DARGS=-DROOT=${CMAKE_CURRENT_SOURCE_DIR}/layers/fixture|-P|${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake"
-    -DSTATUS=1 "-DPATTERN=model/upward.hpp: includes.*model may include only model.*engine.cpp: includes ode/ode.h: the core never.*engine.cpp: includes sim/scenario.hpp: control.*toy_world.cpp: includes.*backend may include only model,"
+    -DSTATUS=1 "-DPATTERN=model/upward.hpp: includes.*model may include only model.*engine.cpp: includes ode/ode.h: the core never.*engine.cpp: includes sim/scenario.hpp: control.*toy_world.cpp: includes.*backend may include only model,.*engine_in_example.cpp: includes mujoco/mujoco.h: engine headers"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.cmake)
 set_tests_properties("layers: no include crosses a layer the wrong way"
-  "layers: the check names an upward include, an engine header in the core and a backend reading control"
+  "layers: the check names an upward include, an engine header in the core or an example, and a backend reading control"
   PROPERTIES LABELS layers)
 
 # ---- style: no function in the core longer than 80 lines -------------------
@@ -78,6 +78,16 @@ add_executable(soccerbiped_scenario_tests scenario/test_walk_scenarios.cpp scena
                scenario/test_soccer_scenarios.cpp scenario/test_penalty_contact_scenarios.cpp)
 target_link_libraries(soccerbiped_scenario_tests PRIVATE soccerbiped_test_main soccerbiped_test_support)
 catch_discover_tests(soccerbiped_scenario_tests TEST_PREFIX "scenario: " PROPERTIES LABELS scenario)
+
+# ---- configure: an engine asked for but missing is an error naming its package
+if(SOCCERBIPED_WITH_MUJOCO)
+  add_test(NAME "configure: MuJoCo asked for but not found names the Debian package"
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=${CMAKE_COMMAND}
+      "-DARGS=-S|${PROJECT_SOURCE_DIR}|-B|${CMAKE_CURRENT_BINARY_DIR}/configure-no-mujoco|-DCMAKE_IGNORE_PATH=/usr/include|-DSOCCERBIPED_WITH_ODE=OFF|-DSOCCERBIPED_WITH_BULLET=OFF|-DSOCCERBIPED_BUILD_TESTS=OFF|-DSOCCERBIPED_BUILD_EXAMPLES=OFF|-DSOCCERBIPED_BUILD_VIEWER=OFF"
+      -DSTATUS=1 "-DPATTERN=MuJoCo .*not found.*'libmujoco-dev'.*SOCCERBIPED_WITH_MUJOCO=OFF"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.cmake)
+  set_tests_properties("configure: MuJoCo asked for but not found names the Debian package" PROPERTIES LABELS package)
+endif()
 
 # ---- the installed package, used from an out-of-tree consumer -------------
 if(SOCCERBIPED_PACKAGE_TEST)
