@@ -12,10 +12,7 @@ foreach(_line IN LISTS _sb_golden_lines)
   string(REGEX REPLACE "[ \t]+" ";" _fields "${_line}")
   list(POP_FRONT _fields _name _program)
   string(REPLACE ";" "|" _args "${_fields}")
-  foreach(_backend IN LISTS SOCCERBIPED_BUILT_COMPONENTS)
-    if(_backend STREQUAL "core")
-      continue()
-    endif()
+  foreach(_backend IN LISTS SOCCERBIPED_BUILT_ENGINES)
     set(_test "golden: ${_backend}: ${_name}")
     add_test(NAME "${_test}" COMMAND ${CMAKE_COMMAND}
       -DPROGRAM=$<TARGET_FILE:soccerbiped-${_program}> "-DARGS=${_args}" -DBACKEND=${_backend}

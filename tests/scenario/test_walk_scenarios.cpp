@@ -282,8 +282,9 @@ TEST_CASE("FEL with every PD gain halved walks 120 s and tracks within 10 percen
   REQUIRE_FALSE(r_full.fell);
   REQUIRE_FALSE(r_half.fell);
   CHECK(r_half.tracking_error_rms <= 1.10 * r_full.tracking_error_rms);
-  // The learning is what closes the gap: halved gains alone track worse.
-  CHECK(r_half.tracking_error_rms < r_plain.tracking_error_rms);
+  // The learning is what closes the gap: halved gains alone track worse, or
+  // fall before the window (MuJoCo, at 58 s).
+  CHECK((r_plain.fell || r_half.tracking_error_rms < r_plain.tracking_error_rms));
   // The spine is the one joint too soft for its load at half gains.
   REQUIRE(r_half.warnings.size() == 1);
   CHECK(r_half.warnings[0].find("FEL off on joint pelvis_torso") != std::string::npos);

@@ -55,10 +55,13 @@ class MaterialWorld final : public btMultiBodyDynamicsWorld {
       : btMultiBodyDynamicsWorld(d, b, s, c), config_(config) {}
 
   void solveConstraints(btContactSolverInfo& info) override {
+    // The materials' spring–dampers as ERP/CFM at this step (as in ODE).
+    info.m_erp2 = soft_constraint(config_->character_ground, info.m_timeStep).erp;
     const int n = getDispatcher()->getNumManifolds();
     for (int i = 0; i < n; ++i) {
       btPersistentManifold* m = getDispatcher()->getManifoldByIndexInternal(i);
       const ContactMaterial& mat = material(kind_of(m->getBody0()), kind_of(m->getBody1()));
+      const SoftConstraint soft = soft_constraint(mat, info.m_timeStep);
       // A ball's contact point that the solve leaves alone (the ball just off
       // the ground after a bounce) would keep its last impulse, and that stale
       // force would be read back as contact: the rolling resistance then kept
@@ -76,8 +79,8 @@ class MaterialWorld final : public btMultiBodyDynamicsWorld {
         p.m_combinedRestitution = mat.restitution;
         p.m_combinedRollingFriction = 0;
         p.m_combinedSpinningFriction = 0;
-        p.m_contactERP = mat.erp;
-        p.m_contactCFM = mat.cfm;
+        p.m_contactERP = soft.erp;
+        p.m_contactCFM = soft.cfm;
         p.m_contactPointFlags |= BT_CONTACT_FLAG_HAS_CONTACT_ERP | BT_CONTACT_FLAG_HAS_CONTACT_CFM;
       }
     }
@@ -111,7 +114,6 @@ class BulletWorld final : public World {
     // Box friction (each tangent direction limited to μN), as ODE's Approx1.
     info.m_solverMode |= SOLVER_DISABLE_IMPLICIT_CONE_FRICTION;
     info.m_restitutionVelocityThreshold = config_.ball_ground.bounce_velocity;
-    info.m_erp2 = config_.character_ground.erp;
     info.m_globalCfm = 0;  // per-point CFM comes from the materials
     // Rigid-body (ball) penetration is always resolved by split impulse, so the
     // recovery adds no bounce; Bullet's default uses Baumgarte below 4 cm.

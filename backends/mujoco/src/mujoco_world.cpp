@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -33,10 +35,15 @@ constexpr double kUnlimited = 1e8;  // joint bounds beyond this [rad] are no lim
 // ends as a failed simulation instead of the process.
 [[noreturn]] void mujoco_error(const char* msg) { throw EngineError(fmt::format("MuJoCo error: {}", msg)); }
 
-// MuJoCo's warnings (a bad state it is about to reset) are kept for the
-// EngineError the step throws, instead of being printed.
+// MuJoCo's warnings are kept for the EngineError a step throws instead of
+// being printed. A bad state (MuJoCo resets the data after it, and the reset
+// also clears its warning counters) is counted here.
 thread_local std::string last_warning;
-void mujoco_warning(const char* msg) { last_warning = msg; }
+thread_local long bad_states = 0;
+void mujoco_warning(const char* msg) {
+  last_warning = msg;
+  if (std::strstr(msg, "unstable") != nullptr) ++bad_states;
+}
 
 void init_mujoco_once() {
   static std::once_flag flag;
@@ -60,20 +67,34 @@ struct GeomTag {
 };
 
 // The solver reference of a contact with `mat` at step `dt`: (time constant
-// [s], damping ratio). The ratio gives the restitution; the time constant is
-// the material's (damper over spring, as ODE's ERP implies), never below
-// MuJoCo's own 2·dt, and for a bouncy contact never below 6·dt/ζ: MuJoCo's
-// contact is a damped spring of natural frequency 1/(τ·ζ), and at ω·dt ≥ ~1/4
-// the step's lag pumps energy in — a ball at rest kept hopping (measured: 1.5
-// mm/s after 5 s at ω·dt = 1/4, at rest at 1/6; at 1.8 it bounced itself to
-// 1.55 m).
-std::array<double, 2> solver_reference(const ContactMaterial& mat, double dt) {
-  const double log_e = std::log(std::max(mat.restitution, 1e-6));
-  const bool bouncy = mat.restitution > 0;
-  const double zeta = bouncy ? -log_e / std::sqrt(kPi * kPi + log_e * log_e) : 1.0;
-  const double tau_material = dt * (1.0 - mat.erp) / mat.erp;
-  const double tau_stable = bouncy ? 6.0 * dt / zeta : 2.0 * dt;
-  return {std::max(tau_material, tau_stable), zeta};
+// [s], damping ratio). MuJoCo's contact is a damped spring of natural
+// frequency ω = 1/(τ·ζ). A bouncy contact gets the damping ratio of its
+// restitution (e = exp(−πζ/√(1−ζ²))) and a stiffness set as ω·dt:
+// - `lasting` contacts (a ball on the field: it rolls and rests there for
+//   seconds) at 1/6. At 1/4 the step's lag pumped energy into a resting ball
+//   (1.5 mm/s after 5 s), at 1.8 it bounced itself to 1.55 m; at 0.9 a ball
+//   hopping with backspin left a bounce faster than it came (0.26 → 0.43 m/s).
+//   A touch that begins slower than the bounce velocity (`slow`) keeps that
+//   time constant, critically damped (a stiffer one, 3 ms, made a sliding
+//   ball with sidespin curve 24% less than on ODE).
+// - impacts (a toe on the ball, a ball on a post) at 0.9, as short as the step
+//   allows: a soft spring keeps a struck ball on the accelerating toe and
+//   launched kicks too far (5/10/15 m commanded: 7.2/13.8/19.2 m at 1/6,
+//   5.3/11.0/19.4 m at 0.5, 5.0/10.5/16.3 m at 0.9; ODE 5.1/10.2/15.6 m).
+// A contact without restitution (the character's) is critically damped with
+// the material's time constant (damper over spring), never below MuJoCo's
+// own 2·dt.
+std::array<double, 2> solver_reference(const ContactMaterial& mat, double dt, bool lasting, bool slow = false) {
+  if (mat.restitution <= 0) return {std::max(mat.damping / mat.stiffness, 2.0 * dt), 1.0};
+  const double log_e = std::log(mat.restitution);
+  const double zeta = -log_e / std::sqrt(kPi * kPi + log_e * log_e);
+  const double omega_dt = lasting ? 1.0 / 6.0 : 0.9;
+  return {dt / (omega_dt * zeta), slow ? 1.0 : zeta};
+}
+
+// Whether contacts between kinds `a` and `b` last (see solver_reference).
+bool lasting_pair(ObjectKind a, ObjectKind b) {
+  return (a == ObjectKind::kBall && b == ObjectKind::kGround) || (a == ObjectKind::kGround && b == ObjectKind::kBall);
 }
 
 class MujocoWorld final : public World {
@@ -173,12 +194,13 @@ class MujocoWorld final : public World {
     if (!(dt > 0)) throw DataError("mujoco", "step", fmt::format("dt must be > 0, got {}", dt));
     ensure_compiled();
     if (model_->opt.timestep != dt) set_timestep(dt);
-    const int unstable_before = instability_warnings();
+    const long unstable_before = instability_warnings();
     ensure_forward();
     apply_rolling_resistance(dt);
     mj_step2(model_, data_);
     gather_contact_forces();
     mju_zero(data_->xfrc_applied, 6 * model_->nbody);
+    set_ball_bounce();
     mj_step1(model_, data_);  // poses after the step, and the next step's contacts
     check_numbers(unstable_before);
     time_ += dt;
@@ -240,6 +262,8 @@ class MujocoWorld final : public World {
     int body = -1;
     int qpos = -1;
     int dof = -1;
+    int ground_pair = -1;                  // the ball–field contact pair
+    bool slow_touch = true;                // its touch began below the bounce velocity
   };
 
   // ---- the model: MJCF text from the scene, compiled on first use --------
@@ -253,6 +277,7 @@ class MujocoWorld final : public World {
   }
   void ensure_forward() const {
     if (stale_) {
+      set_ball_bounce();
       mj_step1(model_, data_);  // kinematics and contacts of the current state
       stale_ = false;
     }
@@ -387,7 +412,7 @@ class MujocoWorld final : public World {
     auto pair = [&](const std::string& a, ObjectKind ka, const std::string& b, ObjectKind kb) {
       const ContactMaterial* mat = contact_material(config_, ka, kb);
       if (!mat) return;
-      const auto ref = solver_reference(*mat, dt);
+      const auto ref = solver_reference(*mat, dt, lasting_pair(ka, kb));
       s += fmt::format(
           "<pair geom1=\"{}\" geom2=\"{}\" condim=\"3\" friction=\"{:.17g} {:.17g} 0 0 0\" solref=\"{:.17g} {:.17g}\" "
           "solimp=\"0.95 0.99 0.001\"/>\n",
@@ -405,13 +430,28 @@ class MujocoWorld final : public World {
     return s;
   }
 
+  // Restitution only above the bounce velocity, as ODE and Bullet do it: a
+  // ball settling on the field is critically damped (bouncy, it kept hopping
+  // on its own). Decided as a touch begins and kept until it ends; set before
+  // the contacts are made (mj_step1).
+  void set_ball_bounce() const {
+    for (Ball& ball : const_cast<MujocoWorld*>(this)->balls_) {
+      if (ball.ground_pair < 0) continue;
+      const double approach = -data_->qvel[ball.dof + 2];  // [m/s] toward the field
+      if (!ball.contact.touches_ground) ball.slow_touch = approach < config_.ball_ground.bounce_velocity;
+      const auto ref = solver_reference(config_.ball_ground, model_->opt.timestep, true, ball.slow_touch);
+      model_->pair_solref[mjNREF * ball.ground_pair] = ref[0];
+      model_->pair_solref[mjNREF * ball.ground_pair + 1] = ref[1];
+    }
+  }
+
   // After a dt change the pairs' solver references follow the new step.
   void set_timestep(double dt) {
     model_->opt.timestep = dt;
     for (int p = 0; p < model_->npair; ++p) {
-      const ContactMaterial* mat =
-          contact_material(config_, geom_tags_[model_->pair_geom1[p]].kind, geom_tags_[model_->pair_geom2[p]].kind);
-      const auto ref = solver_reference(*mat, dt);
+      const ObjectKind a = geom_tags_[model_->pair_geom1[p]].kind;
+      const ObjectKind b = geom_tags_[model_->pair_geom2[p]].kind;
+      const auto ref = solver_reference(*contact_material(config_, a, b), dt, lasting_pair(a, b));
       model_->pair_solref[mjNREF * p] = ref[0];
       model_->pair_solref[mjNREF * p + 1] = ref[1];
     }
@@ -443,7 +483,12 @@ class MujocoWorld final : public World {
       const int joint = id_of(mjOBJ_JOINT, name);
       ball.qpos = model_->jnt_qposadr[joint];
       ball.dof = model_->jnt_dofadr[joint];
-      geom_tags_[id_of(mjOBJ_GEOM, name)] = GeomTag{ObjectKind::kBall, int(i), -1};
+      const int geom = id_of(mjOBJ_GEOM, name);
+      geom_tags_[geom] = GeomTag{ObjectKind::kBall, int(i), -1};
+      ball.ground_pair = -1;
+      for (int p = 0; p < model_->npair; ++p)
+        if (model_->pair_geom2[p] == geom && geom_tags_[model_->pair_geom1[p]].kind == ObjectKind::kGround)
+          ball.ground_pair = p;
     }
   }
 
@@ -571,19 +616,37 @@ class MujocoWorld final : public World {
     }
   }
 
-  int instability_warnings() const {
-    return data_->warning[mjWARN_BADQPOS].number + data_->warning[mjWARN_BADQVEL].number +
-           data_->warning[mjWARN_BADQACC].number;
-  }
+  static long instability_warnings() { return bad_states; }
 
   // MuJoCo resets the data when a state goes bad; the run must end instead
   // of teleporting the character to the model's reference pose.
-  void check_numbers(int unstable_before) {
+  void check_numbers(long unstable_before) {
     bool finite = instability_warnings() == unstable_before;
     for (int k = 0; finite && k < model_->nq; ++k) finite = std::isfinite(data_->qpos[k]);
     for (int k = 0; finite && k < model_->nv; ++k) finite = std::isfinite(data_->qvel[k]);
     if (!finite)
-      throw EngineError(fmt::format("MuJoCo: the simulation became unstable at t = {:.4f} s ({})", time_, last_warning));
+      throw EngineError(fmt::format("MuJoCo found a bad state of {} at t = {:.4f} s and would reset it ({})",
+                                    body_in_warning(), time_ + model_->opt.timestep, last_warning));
+  }
+
+  // The body a MuJoCo "bad value at DOF i" warning is about, by our names.
+  std::string body_in_warning() const {
+    const char* at = std::strstr(last_warning.c_str(), "DOF ");
+    if (!at) return "the world";
+    const int index = std::atoi(at + 4);
+    int body = -1;
+    if (last_warning.find("QPOS") != std::string::npos) {
+      for (int j = 0; j < model_->njnt; ++j)
+        if (model_->jnt_qposadr[j] <= index) body = model_->jnt_bodyid[j];
+    } else if (index >= 0 && index < model_->nv) {
+      body = model_->dof_bodyid[index];
+    }
+    for (const Character& ch : characters_)
+      for (std::size_t b = 0; b < ch.body_id.size(); ++b)
+        if (ch.body_id[b] == body) return fmt::format("body '{}'", ch.model.bodies[b].name);
+    for (std::size_t i = 0; i < balls_.size(); ++i)
+      if (balls_[i].body == body) return fmt::format("ball {}", i);
+    return "the world";
   }
 
   WorldConfig config_;

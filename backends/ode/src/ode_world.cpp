@@ -231,6 +231,7 @@ class OdeWorld final : public World {
       dBodyAddTorque(ball.body, tau.x(), tau.y(), tau.z());
     }
     used_contacts_ = 0;
+    dt_ = dt;  // the contacts' ERP and CFM depend on it
     dSpaceCollide(space_, this, &OdeWorld::near_callback);
     dWorldStep(world_, dt);
     gather_contact_forces();
@@ -433,8 +434,9 @@ class OdeWorld final : public World {
       c.surface.mu = mat->friction;
       c.surface.bounce = mat->restitution;
       c.surface.bounce_vel = mat->bounce_velocity;
-      c.surface.soft_erp = mat->erp;
-      c.surface.soft_cfm = mat->cfm;
+      const SoftConstraint soft = soft_constraint(*mat, dt_);
+      c.surface.soft_erp = soft.erp;
+      c.surface.soft_cfm = soft.cfm;
       if (mat == &config_.ball_ground) align_friction_with_slip(b1, b2, &c);
       dJointID joint = dJointCreateContact(world_, contact_group_, &c);
       dJointAttach(joint, b1, b2);
@@ -509,6 +511,7 @@ class OdeWorld final : public World {
   std::vector<dGeomID> boxes_;
   std::vector<ContactRecord> contacts_;
   std::size_t used_contacts_ = 0;
+  double dt_ = 0.0;
   double time_ = 0.0;
   std::int64_t steps_ = 0;
 };

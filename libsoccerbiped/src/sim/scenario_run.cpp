@@ -173,7 +173,7 @@ void ScenarioRun::step() {
   try {
     world_->step(sc_.dt);
   } catch (const EngineError& e) {
-    end_as_blown_up(t + sc_.dt, fmt::format("the physics engine stopped ({})", e.what()));
+    end_as_blown_up(t + sc_.dt, fmt::format("the physics blew up: the engine stopped ({})", e.what()));
     return;
   }
   world_->read_character_state(character_, &state_);

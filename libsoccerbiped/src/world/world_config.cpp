@@ -19,11 +19,16 @@ void check_material(const ContactMaterial& m, const char* name) {
     bad("restitution", "in [0, 1]", m.restitution);
   if (!std::isfinite(m.bounce_velocity) || m.bounce_velocity < 0.0)
     bad("bounce_velocity", ">= 0", m.bounce_velocity);
-  if (!std::isfinite(m.erp) || m.erp <= 0.0 || m.erp > 1.0) bad("erp", "in (0, 1]", m.erp);
-  if (!std::isfinite(m.cfm) || m.cfm < 0.0) bad("cfm", ">= 0", m.cfm);
+  if (!std::isfinite(m.stiffness) || m.stiffness <= 0.0) bad("stiffness", "> 0 [N/m]", m.stiffness);
+  if (!std::isfinite(m.damping) || m.damping < 0.0) bad("damping", ">= 0 [N·s/m]", m.damping);
 }
 
 }  // namespace
+
+SoftConstraint soft_constraint(const ContactMaterial& material, double dt) {
+  const double spring = dt * material.stiffness;
+  return {spring / (spring + material.damping), 1.0 / (spring + material.damping)};
+}
 
 void WorldConfig::validate() const {
   if (!gravity_W.allFinite())

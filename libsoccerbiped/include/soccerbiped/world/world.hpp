@@ -6,15 +6,17 @@
 /// tick is: read_character_state → (controller) → apply_joint_torques → step.
 /// Forces and torques added between two steps act during the next step only.
 ///
-/// The rules every backend keeps (the contract suite in tests/contract checks
-/// them on each one):
+/// The rules every backend keeps (the contract kit, contract/contract.hpp,
+/// checks them on each one; libsoccerbiped/docs/backends.md has them with the
+/// materials' mapping per engine):
 /// - Step: step(dt) integrates once; afterwards the poses and twists are those
 ///   at the end of the step, and the contact forces are those that acted
 ///   during it (ContactForces: summed per body, by the kind on the other side).
 /// - A touch: `touches_*` is true when a contact with that partner existed
 ///   during the step — a contact point (penetration, or an impulse at a resting
 ///   distance) — even where its force was zero.
-/// - Pairs: which ContactMaterial applies to which pair of object kinds is
+/// - Pairs: which ContactMaterial (world/contact_material.hpp: behaviour, not
+///   engine parameters) applies to which pair of object kinds is
 ///   contact_material() (world/contact_rules.hpp). A character's own bodies
 ///   never touch each other; static boxes and the ground never touch. Ball–
 ///   ground friction is isotropic (along the slip, not a box on world axes).

@@ -7,33 +7,28 @@
 
 #include <Eigen/Core>
 
-namespace soccerbiped {
+#include "soccerbiped/world/contact_material.hpp"
 
-/// Contact law for one pair of object kinds. Backends map it to their own
-/// parameters so that the measured behaviour is the same on every engine.
-struct ContactMaterial {
-  double friction = 0.4;         ///< Coulomb coefficient μ (per tangent direction: a friction box)
-  double restitution = 0.0;      ///< normal coefficient of restitution
-  double bounce_velocity = 0.1;  ///< [m/s] approach speed below which restitution is 0
-  double erp = 0.2;              ///< contact error reduction per step
-  double cfm = 2e-4;             ///< contact constraint-force mixing (softness) at the world step
-};
+namespace soccerbiped {
 
 struct WorldConfig {
   Eigen::Vector3d gravity_W{0.0, 0.0, -9.8};   ///< [m/s²]
   bool ground = true;                          ///< the field: the plane z = 0
-  ContactMaterial character_ground{0.4, 0.0, 0.1, 0.2, 2e-4};
-  ContactMaterial character_other{0.4, 0.0, 0.1, 0.2, 2e-4};   ///< character vs character or static box
+  /// Character contacts: k 2e6 N/m, c 4000 N·s/m (ERP 0.2, CFM 2e-4 at 2 kHz).
+  ContactMaterial character_ground{0.4, 0.0, 0.1, 2e6, 4e3};
+  ContactMaterial character_other{0.4, 0.0, 0.1, 2e6, 4e3};   ///< character vs character or static box
   /// Ball contacts are stiff: a soft contact would eat the bounce of a 0.4 kg
   /// ball (ODE at CFM 2e-4 turns a bounce of 0.65 into a measured 0.41).
-  ContactMaterial ball_ground{0.4, 0.65, 0.1, 0.2, 1e-6};
-  /// Ball–character contacts recover penetration gently (ERP 0.02): a kicking
-  /// toe sinks millimetres into the ball per step, and the bounce, not the
-  /// recovery, should set the launch. ODE takes the larger of the two targets,
-  /// Bullet adds them for a multibody contact; at ERP 0.2 Bullet launched the
-  /// ball up to 20% faster than ODE from the same approach, at 0.02 within 2%.
-  ContactMaterial ball_character{0.5, 0.65, 0.1, 0.02, 1e-6};
-  ContactMaterial ball_other{0.4, 0.65, 0.1, 0.2, 1e-6};       ///< ball vs static box (posts, bar)
+  /// k 4e8 N/m, c 8e5 N·s/m (ERP 0.2, CFM 1e-6 at 2 kHz).
+  ContactMaterial ball_ground{0.4, 0.65, 0.1, 4e8, 8e5};
+  /// Ball–character contacts recover penetration gently (k 4e7 N/m, c 9.8e5
+  /// N·s/m: ERP 0.02 at 2 kHz): a kicking toe sinks millimetres into the ball
+  /// per step, and the bounce, not the recovery, should set the launch. ODE
+  /// takes the larger of the two targets, Bullet adds them for a multibody
+  /// contact; at ERP 0.2 Bullet launched the ball up to 20% faster than ODE
+  /// from the same approach, at 0.02 within 2%.
+  ContactMaterial ball_character{0.5, 0.65, 0.1, 4e7, 9.8e5};
+  ContactMaterial ball_other{0.4, 0.65, 0.1, 4e8, 8e5};       ///< ball vs static box (posts, bar)
   /// Iterations of an iterative contact solver (Bullet). ODE uses its direct solver.
   int solver_iterations = 50;
   /// Seed for any engine-internal randomness (ODE's constraint order); reset with the world.

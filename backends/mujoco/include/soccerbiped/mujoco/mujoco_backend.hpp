@@ -8,10 +8,14 @@
 /// universal joint is two hinges. MuJoCo compiles its model, so the world
 /// keeps an engine-neutral description and recompiles it when an object is
 /// added or a body's ground contact is switched, carrying the state over; the
-/// first compile happens on first use. Materials map as follows: the
-/// restitution sets the contact's damping ratio (e = exp(−πζ/√(1−ζ²))), the
-/// stiffness and damping set its time constant (never below what keeps the
-/// contact stable at the step); MuJoCo has no bounce threshold.
+/// first compile happens on first use.
+///
+/// Materials: MuJoCo's contact is a damped spring, so a restitution becomes
+/// its damping ratio, with a stiffness the step can carry (a ball lying on the
+/// field softer, impacts stiffer); a ball touching the field slower than the
+/// bounce velocity is critically damped; contacts without restitution take
+/// the material's time constant c/k. Friction is an elliptic cone. Details
+/// and measurements: libsoccerbiped/docs/backends.md and mujoco_world.cpp.
 ///
 /// Threads: one world must be created and stepped by one thread.
 
