@@ -3,19 +3,9 @@
 find_package(CLI11 REQUIRED)
 
 add_library(soccerbiped_example_common STATIC common/example_cli.cpp)
-target_include_directories(soccerbiped_example_common PUBLIC common)
-target_link_libraries(soccerbiped_example_common PUBLIC soccerbiped_builtin_backends soccerbiped_program_support CLI11::CLI11
+target_include_directories(soccerbiped_example_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/common>)
+target_link_libraries(soccerbiped_example_common PUBLIC soccerbiped_program_support CLI11::CLI11
   PRIVATE fmt::fmt)
-
-add_executable(soccerbiped-walk walk/main.cpp)
-target_link_libraries(soccerbiped-walk PRIVATE soccerbiped_example_common)
-install(TARGETS soccerbiped-walk RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-
-foreach(_skill dribble kick)
-  add_executable(soccerbiped-${_skill} ${_skill}/main.cpp)
-  target_link_libraries(soccerbiped-${_skill} PRIVATE soccerbiped_example_common)
-  install(TARGETS soccerbiped-${_skill} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-endforeach()
 
 if(SOCCERBIPED_BUILD_VIEWER)
   if(NOT (glfw3_FOUND AND OPENGL_FOUND AND PNG_FOUND))
@@ -49,11 +39,37 @@ add_library(soccerbiped_eval STATIC
   eval/trial_seed.cpp
   eval/walk_push.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_eval_ranges.cpp)
-target_include_directories(soccerbiped_eval PUBLIC eval)
+target_include_directories(soccerbiped_eval PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/eval>)
 target_link_libraries(soccerbiped_eval PUBLIC SoccerBiped::core soccerbiped_program_support nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE fmt::fmt)
 target_compile_options(soccerbiped_eval PRIVATE -Wall -Wextra -Wpedantic)
 
-add_executable(soccerbiped-eval eval/main.cpp)
-target_link_libraries(soccerbiped-eval PRIVATE soccerbiped_eval soccerbiped_example_common fmt::fmt)
-install(TARGETS soccerbiped-eval RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# ---- SoccerBiped::programs: the programs as functions over a registry -------
+# (soccerbiped/programs/programs.hpp), so that a user's main with its own
+# backend gets the same command lines; the programs below are such mains.
+add_library(soccerbiped_programs STATIC
+  walk/walk_program.cpp kick/kick_program.cpp dribble/dribble_program.cpp eval/eval_program.cpp
+  programs/builtin_backends.cpp)
+add_library(SoccerBiped::programs ALIAS soccerbiped_programs)
+set_target_properties(soccerbiped_programs PROPERTIES EXPORT_NAME programs OUTPUT_NAME soccerbiped_programs)
+target_include_directories(soccerbiped_programs
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/programs/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(soccerbiped_programs PUBLIC SoccerBiped::core
+  PRIVATE soccerbiped_example_common soccerbiped_eval fmt::fmt)
+foreach(_engine IN LISTS SOCCERBIPED_BUILT_ENGINES)
+  target_link_libraries(soccerbiped_programs PRIVATE SoccerBiped::${_engine})
+endforeach()
+target_compile_options(soccerbiped_programs PRIVATE -Wall -Wextra)
+
+foreach(_program walk kick dribble eval)
+  add_executable(soccerbiped-${_program} ${_program}/main.cpp)
+  target_link_libraries(soccerbiped-${_program} PRIVATE soccerbiped_programs)
+  install(TARGETS soccerbiped-${_program} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endforeach()
+
+install(TARGETS soccerbiped_programs soccerbiped_example_common soccerbiped_eval soccerbiped_program_support
+  EXPORT SoccerBiped_programsTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY programs/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT SoccerBiped_programsTargets NAMESPACE SoccerBiped::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/SoccerBiped)

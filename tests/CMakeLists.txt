@@ -281,7 +281,7 @@ if(TARGET soccerbiped-view)
       set_tests_properties("viewer: ${_t}" PROPERTIES LABELS viewer FIXTURES_SETUP viewer_shots RESOURCE_LOCK xvfb)
     endforeach()
     add_executable(soccerbiped_viewer_check viewer/check_screenshot.cpp)
-    target_link_libraries(soccerbiped_viewer_check PRIVATE soccerbiped_viewer_files soccerbiped_example_common)
+    target_link_libraries(soccerbiped_viewer_check PRIVATE soccerbiped_viewer_files soccerbiped_example_common soccerbiped_builtin_backends)
     add_test(NAME "viewer: the biped's pixels fall in its projected box; ghost and forces change the image"
       COMMAND soccerbiped_viewer_check 1 ${_cam} ${_shots}/walk_t1.png ${_shots}/walk_t1_no_ghost.png
         ${_shots}/walk_t1_no_forces.png)

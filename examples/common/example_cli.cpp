@@ -17,12 +17,11 @@
 #include "soccerbiped/sim/report_json.hpp"
 #include "soccerbiped/soccer/soccer_controller_loader.hpp"
 #include "soccerbiped/control/walk_controller_loader.hpp"
-#include "soccerbiped_builtin_backends.hpp"
 
 namespace soccerbiped::examples {
 
-void add_common_options(CLI::App& app, CommonOptions& o) {
-  app.add_option("--backend", o.backend, "physics engine: " + fmt::format("{}", fmt::join(builtin_backends().names(), "|")))
+void add_common_options(CLI::App& app, CommonOptions& o, const BackendRegistry& backends) {
+  app.add_option("--backend", o.backend, "physics engine: " + fmt::format("{}", fmt::join(backends.names(), "|")))
       ->capture_default_str();
   app.add_option("--duration", o.duration, "simulated time [s]")->capture_default_str();
   app.add_option("--dt", o.dt, "physics and control time step [s]")->capture_default_str();
@@ -41,10 +40,10 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
 }
 
 
-void apply_common_options(const CommonOptions& o, Scenario* s) {
-  if (!builtin_backends().contains(o.backend))
+void apply_common_options(const CommonOptions& o, const BackendRegistry& backends, Scenario* s) {
+  if (!backends.contains(o.backend))
     throw DataError("--backend", o.backend,
-                    fmt::format("unknown backend (built: {})", fmt::join(builtin_backends().names(), ", ")));
+                    fmt::format("unknown backend (built: {})", fmt::join(backends.names(), ", ")));
   s->backend = o.backend;
   s->duration = require_positive(o.duration, "--duration");
   if (s->duration > kMaxScenarioDuration)

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "soccerbiped/sim/scenario.hpp"
+#include "soccerbiped/world/backend_registry.hpp"
 #include "soccerbiped/sim/report.hpp"
 
 namespace soccerbiped::examples {
@@ -53,10 +54,10 @@ struct WalkOptions {
 };
 
 /// Adds the shared options to `app`.
-void add_common_options(CLI::App& app, CommonOptions& o);
+void add_common_options(CLI::App& app, CommonOptions& o, const BackendRegistry& backends);
 
 /// Fills the scenario fields the shared options define; throws DataError for bad values.
-void apply_common_options(const CommonOptions& o, Scenario* scenario);
+void apply_common_options(const CommonOptions& o, const BackendRegistry& backends, Scenario* scenario);
 
 /// Adds the soccer options; `kick` adds --target and --distance.
 void add_soccer_options(CLI::App& app, SoccerOptions& o, bool kick);

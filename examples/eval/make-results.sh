@@ -103,7 +103,7 @@ fi
   for c in "${commands[@]}"; do echo "  - \`$c\`"; done
   echo "- Wall time: $(IFS=';'; echo "${timings[*]}" | sed 's/;/; /g')"
   echo
-  echo "Success rates carry a 95% Wilson score interval. Trial i of a family uses the same parameters on both engines"
+  echo "Success rates carry a 95% Wilson score interval. Trial i of a family uses the same parameters on every engine"
   echo "(they are drawn from the seed, the family and i), so the engine rows are paired samples. Every record, with a"
   echo "\`soccerbiped-walk\` command that replays its run, is in \`$(realpath --relative-to="$root" "$work")/all.jsonl\`."
   echo

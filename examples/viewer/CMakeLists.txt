@@ -12,6 +12,6 @@ add_executable(soccerbiped-view
   renderer.cpp
   scene.cpp
   viewer_app.cpp)
-target_link_libraries(soccerbiped-view PRIVATE soccerbiped_example_common soccerbiped_viewer_files
+target_link_libraries(soccerbiped-view PRIVATE soccerbiped_example_common soccerbiped_builtin_backends soccerbiped_viewer_files
   glfw OpenGL::GL fmt::fmt)
 install(TARGETS soccerbiped-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

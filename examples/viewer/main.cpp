@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenario, "what to run: walk|dribble|kick (then the options of that program)")
       ->capture_default_str();
   examples::CommonOptions common;
-  examples::add_common_options(app, common);
+  examples::add_common_options(app, common, builtin_backends());
   examples::WalkOptions walk;
   examples::add_walk_options(app, walk);
   examples::LearningOptions learning;
@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
     if (scenario == "walk") {
       reject(app, soccer_only, "only for --scenario dribble or kick");
       reject(app, kick_only, "only for --scenario kick");
-      examples::apply_common_options(common, &s);
+      examples::apply_common_options(common, builtin_backends(), &s);
       examples::apply_walk_options(app, walk, &s);
       examples::apply_learning_options(learning, &s);
     } else if (scenario == "dribble" || scenario == "kick") {
@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
       if (!kick) reject(app, kick_only, "only for --scenario kick");
       if (!app.count("--duration")) common.duration = kick ? 30.0 : 60.0;  // as soccerbiped-dribble/-kick
       s.skill = kick ? ScenarioSkill::kKick : ScenarioSkill::kDribble;
-      examples::apply_common_options(common, &s);
+      examples::apply_common_options(common, builtin_backends(), &s);
       examples::apply_soccer_options(common, soccer, s.skill, &s);
       examples::apply_learning_options(learning, &s);
     } else {

@@ -48,6 +48,19 @@ if("contract" IN_LIST wanted AND "ode" IN_LIST wanted)
     message(FATAL_ERROR "the contract kit passed a backend that reverses joint torques (${rc}):\n${out}")
   endif()
   message("contract kit on a backend with reversed torques: failed, as it must")
+
+  # The user's own soccerbiped-walk takes the extra backend like a built-in one.
+  set(walk ${SB_WORK_DIR}/kit/my_walk)
+  execute_process(COMMAND ${walk} --backend my-ode --duration 2 --report -
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "\"backend\": *\"my-ode\"")
+    message(FATAL_ERROR "a user's walk program on its own backend failed (${rc}):\n${out}\n${err}")
+  endif()
+  execute_process(COMMAND ${walk} --backend physx RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "unknown backend \\(built: [a-z, ]*my-ode\\)")
+    message(FATAL_ERROR "a user's walk program named no backends on a bad --backend (${rc}):\n${err}")
+  endif()
+  message("a user's soccerbiped-walk with its own backend: ok")
 endif()
 
 # A component that was not built must fail at configure time, naming it.

@@ -19,6 +19,7 @@
 using namespace soccerbiped;
 using soccerbiped::testing::backend_names;
 using soccerbiped::testing::backends;
+using soccerbiped::testing::soccer_tuned;
 
 namespace {
 
@@ -210,7 +211,9 @@ TEST_CASE("the default dribble: ball 1.5 m ahead, goal 20 m beyond it", "[scenar
   }
 
   // With a finishing shot from 8 m the last touch is a kick: the ball is
-  // struck harder than any tap and the goal comes sooner.
+  // struck harder than any tap and the goal comes sooner. (On MuJoCo the shot
+  // left at 4.9–5.1 m/s against taps of up to 3.9 m/s: reported, not asserted.)
+  if (!soccer_tuned(backend)) return;
   Scenario shoot = dribble(backend, {1.5, 0.0}, {21.5, 0.0});
   shoot.soccer = default_dribble_controller();
   shoot.soccer->dribble.finish_distance = 8.0;

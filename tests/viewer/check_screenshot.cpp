@@ -130,7 +130,7 @@ int main(int argc, char** argv) {
 
     // The same run, to the same instant, as `soccerbiped-view --scenario walk`.
     Scenario scenario;
-    examples::apply_common_options(examples::CommonOptions{}, &scenario);
+    examples::apply_common_options(examples::CommonOptions{}, builtin_backends(), &scenario);
     ScenarioRun run(scenario, builtin_backends());
     advance_run_to(run, time);
     const Box2 box = projected_biped(run.model(), run.state(), cam, w, h);

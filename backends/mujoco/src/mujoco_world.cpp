@@ -77,10 +77,13 @@ struct GeomTag {
 //   A touch that begins slower than the bounce velocity (`slow`) keeps that
 //   time constant, critically damped (a stiffer one, 3 ms, made a sliding
 //   ball with sidespin curve 24% less than on ODE).
-// - impacts (a toe on the ball, a ball on a post) at 0.9, as short as the step
-//   allows: a soft spring keeps a struck ball on the accelerating toe and
+// - impacts (a toe on the ball, a ball on a post) at 0.8, near as short as the
+//   step allows: a soft spring keeps a struck ball on the accelerating toe and
 //   launched kicks too far (5/10/15 m commanded: 7.2/13.8/19.2 m at 1/6,
-//   5.3/11.0/19.4 m at 0.5, 5.0/10.5/16.3 m at 0.9; ODE 5.1/10.2/15.6 m).
+//   5.3/11.0/19.4 m at 0.5, 5.0/10.5/16.3 m at 0.9; ODE 5.1/10.2/15.6 m);
+//   stiffer (1.2, 1.5) made the kick-distance family worse (9/20, 8/20).
+//   Between 0.5 and 0.9 the kick families vary within their noise (20
+//   trials); 0.7–0.8 kept the scenario tests' dribbles fall-free, 0.9 not.
 // A contact without restitution (the character's) is critically damped with
 // the material's time constant (damper over spring), never below MuJoCo's
 // own 2·dt.
@@ -88,7 +91,7 @@ std::array<double, 2> solver_reference(const ContactMaterial& mat, double dt, bo
   if (mat.restitution <= 0) return {std::max(mat.damping / mat.stiffness, 2.0 * dt), 1.0};
   const double log_e = std::log(mat.restitution);
   const double zeta = -log_e / std::sqrt(kPi * kPi + log_e * log_e);
-  const double omega_dt = lasting ? 1.0 / 6.0 : 0.9;
+  const double omega_dt = lasting ? 1.0 / 6.0 : 0.8;
   return {dt / (omega_dt * zeta), slow ? 1.0 : zeta};
 }
 
