@@ -7,6 +7,7 @@
 #include "soccerbiped/mujoco/mujoco_backend.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
