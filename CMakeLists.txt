@@ -43,6 +43,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(SoccerBipedEngines)
+include(SoccerBipedBackend)
 
 set(SOCCERBIPED_BUILT_COMPONENTS core)
 set(SOCCERBIPED_BUILT_ENGINES)  # the backends among the components, for tests on every engine
