@@ -14,6 +14,8 @@ packages=(
   catch2                             # Catch2 v2: tests
   libcli11-dev                       # CLI11: example command lines
   libbenchmark-dev                   # Google Benchmark: tests/benchmarks
+  libpagmo-dev                       # pagmo2 2.18: CMA-ES of soccerbiped-optimize
+  slurmctld slurmd slurm-client munge  # Slurm: the eval's and optimiser's --launcher slurm (a local test cluster)
   libglfw3-dev libgl-dev libpng-dev  # soccerbiped-view (optional): window, OpenGL, PNG frames
   xvfb xauth                         # xvfb-run: the viewer's screenshot tests without a display
   python3                            # tests/style: the function-length check

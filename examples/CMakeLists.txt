@@ -34,6 +34,8 @@ add_library(soccerbiped_eval STATIC
   eval/soccer_families.cpp
   eval/pushed_walk.cpp
   eval/ranges.cpp
+  eval/run_overrides.cpp
+  eval/slurm_launcher.cpp
   eval/summary.cpp
   eval/trial_record.cpp
   eval/trial_seed.cpp

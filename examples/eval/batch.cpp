@@ -199,8 +199,7 @@ TrialRecord run_trial(const BatchPlan& plan, const BackendRegistry& backends, co
   in.seed = static_cast<std::uint32_t>(rng.next() >> 32);
   in.rng = &rng;
   in.backends = &backends;
-  in.balance = plan.balance;
-  in.contact = plan.contact;
+  in.overrides = &plan.overrides;
   TrialResult result = plan.trial(in);
 
   TrialRecord r;

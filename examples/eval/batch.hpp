@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "family.hpp"
+#include "run_overrides.hpp"
 #include "soccerbiped/world/backend_registry.hpp"
 #include "trial_record.hpp"
 
@@ -38,8 +39,7 @@ struct BatchPlan {
   std::uint64_t base_seed = 0;
   Shard shard;
   int jobs = 1;                       ///< worker processes (1: run in this process)
-  std::string balance;                ///< --balance, handed to every trial
-  ContactModel contact = ContactModel::kEngine;  ///< --contact, handed to every trial
+  RunOverrides overrides;             ///< --balance, --contact, --dt, files: handed to every trial
 };
 
 /// The (backend, trial) pairs of the shard, in output order.

@@ -3,16 +3,22 @@
 //   soccerbiped-eval run --family walk-push --trials 40 --backend all --out runs.jsonl
 //   soccerbiped-eval merge shard0.jsonl shard1.jsonl --out all.jsonl
 //   soccerbiped-eval check soak/*.jsonl
+//   soccerbiped-eval run --family kick --trials 100 --backend ode,bullet --launcher slurm
 // Exit status: 0 every trial ran (whatever its outcome), 1 a trial could not
 // be run (its error is printed) or, for check, a trial blew up or wrote a
 // non-finite number, 2 bad input, 3 internal error (please report).
 
 #include <sys/resource.h>
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 #include <tuple>
@@ -21,6 +27,7 @@
 #include <fmt/ranges.h>
 
 #include "batch.hpp"
+#include "slurm_launcher.hpp"
 #include "example_cli.hpp"
 #include "families.hpp"
 #include "progress.hpp"
@@ -35,6 +42,9 @@ using namespace soccerbiped::eval;
 
 namespace {
 
+// A coarser step than 100 Hz is no control step of this walk.
+constexpr double kMaxEvalDt = 0.01;
+
 struct RunOptions {
   std::string family, backend = "ode", ranges_path, out_path, shard = "0/1";
   int trials = 0;
@@ -43,7 +53,50 @@ struct RunOptions {
   std::optional<double> duration;
   std::string balance;
   std::string contact = "engine";
+  std::optional<double> dt;
+  std::string walk_controller, skill;
+  std::string launcher = "local";
+  int slurm_tasks = 0;  // 0: one per trial, at most 64
+  int slurm_cpus = 1;
+  std::string slurm_dir;
+  std::vector<std::string> sbatch_args;
 };
+
+// The "run" arguments that make a Slurm task run the same trials as `o`.
+std::vector<std::string> task_run_args(const RunOptions& o) {
+  std::vector<std::string> a = {"run", "--family", o.family, "--trials", std::to_string(o.trials),
+                                "--backend", o.backend, "--seed", std::to_string(o.seed), "--contact", o.contact};
+  const auto add = [&](const char* option, const std::string& value) {
+    if (!value.empty()) a.insert(a.end(), {option, value});
+  };
+  add("--ranges", o.ranges_path);
+  add("--balance", o.balance);
+  add("--walk-controller", o.walk_controller);
+  add("--skill", o.skill);
+  if (o.duration) add("--duration", fmt::format("{}", *o.duration));  // the shortest text that reads back the same
+  if (o.dt) add("--dt", fmt::format("{}", *o.dt));
+  return a;
+}
+
+std::vector<TrialRecord> run_with_slurm(const RunOptions& o, const BatchPlan& plan, const BackendRegistry& backends,
+                                        ProgressBar* bar) {
+  if (o.shard != "0/1") throw DataError("--shard", o.shard, "is chosen by --launcher slurm (one shard per task)");
+  if (o.slurm_tasks < 0) throw DataError("--slurm-tasks", "", fmt::format("must be >= 0, got {}", o.slurm_tasks));
+  if (o.slurm_cpus <= 0) throw DataError("--slurm-cpus", "", fmt::format("must be > 0, got {}", o.slurm_cpus));
+  SlurmLaunch l;
+  l.program = this_executable();
+  l.run_args = task_run_args(o);
+  l.trials = plan.trials;
+  l.tasks = o.slurm_tasks > 0 ? o.slurm_tasks : std::min(plan.trials, 64);
+  l.cpus_per_task = o.slurm_cpus;
+  l.sbatch_args = o.sbatch_args;
+  const bool own_dir = o.slurm_dir.empty();
+  l.work_dir = own_dir ? fmt::format("soccerbiped-slurm-{}", ::getpid()) : o.slurm_dir;
+  std::vector<TrialRecord> records = run_on_slurm(l, backends.names(), [&](int done) { bar->update(done); });
+  if (own_dir) std::filesystem::remove_all(l.work_dir);  // kept only when it failed, for its logs
+  bar->update(static_cast<int>(records.size()));
+  return records;
+}
 
 std::ofstream open_output(const std::string& path) {
   std::ofstream out(path);
@@ -59,12 +112,40 @@ std::pair<double, double> peak_rss_mib() {
   return {self.ru_maxrss / 1024.0, children.ru_maxrss / 1024.0};  // KiB on Linux
 }
 
+// "all", one engine, or a comma-separated list of them (in the registry's order).
 std::vector<std::string> engines_of(const std::string& option, const BackendRegistry& backends) {
   const std::vector<std::string> built = backends.names();
   if (option == "all") return built;
-  if (!backends.contains(option))
-    throw DataError("--backend", option, fmt::format("unknown backend (built: {}, or all)", fmt::join(built, ", ")));
-  return {option};
+  std::vector<std::string> named;
+  std::stringstream list(option);
+  for (std::string name; std::getline(list, name, ',');) {
+    if (!backends.contains(name))
+      throw DataError("--backend", option,
+                      fmt::format("unknown backend '{}' (built: {}, or all)", name, fmt::join(built, ", ")));
+    if (std::find(named.begin(), named.end(), name) == named.end()) named.push_back(name);
+  }
+  if (named.empty()) throw DataError("--backend", option, "names no backend");
+  std::vector<std::string> engines;
+  for (const std::string& name : built)
+    if (std::find(named.begin(), named.end(), name) != named.end()) engines.push_back(name);
+  return engines;
+}
+
+RunOverrides run_overrides(const RunOptions& o, const FamilyDef& family) {
+  RunOverrides r;
+  if (!o.balance.empty() && o.balance != "simbicon" && o.balance != "capture-point")
+    throw DataError("--balance", o.balance, "unknown balance strategy (expected simbicon or capture-point)");
+  r.balance = o.balance;
+  r.contact = parse_contact_model(o.contact, "--contact");
+  if (o.dt) {
+    if (!(*o.dt >= kMinScenarioDt && *o.dt <= kMaxEvalDt))
+      throw DataError("--dt", "", fmt::format("must be in [{}, {}] s, got {}", kMinScenarioDt, kMaxEvalDt, *o.dt));
+    r.dt = o.dt;
+  }
+  if (!o.skill.empty() && family.skill.empty())
+    throw DataError("--skill", o.skill, fmt::format("the {} family runs no skill (only the walk)", family.name));
+  load_override_files(o.walk_controller, o.skill, &r);
+  return r;
 }
 
 int run_command(const RunOptions& o, const BackendRegistry& backends) {
@@ -87,30 +168,38 @@ int run_command(const RunOptions& o, const BackendRegistry& backends) {
   plan.trials = o.trials;
   plan.base_seed = o.seed;
   plan.jobs = o.jobs;
-  if (!o.balance.empty() && o.balance != "simbicon" && o.balance != "capture-point")
-    throw DataError("--balance", o.balance, "unknown balance strategy (expected simbicon or capture-point)");
-  plan.balance = o.balance;
-  plan.contact = parse_contact_model(o.contact, "--contact");
+  plan.overrides = run_overrides(o, *plan.family);
   std::ofstream out;
   if (!o.out_path.empty()) out = open_output(o.out_path);
 
+  if (o.launcher != "local" && o.launcher != "slurm")
+    throw DataError("--launcher", o.launcher, "unknown launcher (expected local or slurm)");
   const int total = static_cast<int>(batch_jobs(plan).size());
   if (total == 0) std::fprintf(stderr, "soccerbiped-eval: shard %s holds none of the %d trials\n", o.shard.c_str(), o.trials);
   ProgressBar bar(plan.family->name, total);
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<TrialRecord> records = run_batch(
-      plan, backends,
-      [&](const TrialRecord& r) {
-        if (out.is_open()) out << to_json_line(r) << "\n" << std::flush;  // streamed: a crash keeps what is done
-      },
-      [&](int done, int) { bar.update(done); });
+  std::vector<TrialRecord> records;
+  if (o.launcher == "slurm") {
+    records = run_with_slurm(o, plan, backends, &bar);
+    for (const TrialRecord& r : records)
+      if (out.is_open()) out << to_json_line(r) << "\n";
+  } else {
+    records = run_batch(
+        plan, backends,
+        [&](const TrialRecord& r) {
+          if (out.is_open()) out << to_json_line(r) << "\n" << std::flush;  // streamed: a crash keeps what is done
+        },
+        [&](int done, int) { bar.update(done); });
+  }
   bar.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto [rss_self, rss_worker] = peak_rss_mib();
+  const std::string workers = o.launcher == "slurm" ? fmt::format("Slurm ({} CPU per task)", o.slurm_cpus)
+                                                    : fmt::format("{} jobs", std::max(1, std::min(o.jobs, total)));
   std::fprintf(stderr,
-               "soccerbiped-eval: %d trials in %.1f s wall on %d jobs (%.3f trials/s); peak RSS %.0f MiB, "
+               "soccerbiped-eval: %d trials in %.1f s wall on %s (%.3f trials/s); peak RSS %.0f MiB, "
                "largest worker %.0f MiB\n",
-               total, wall, std::max(1, std::min(o.jobs, total)), wall > 0 ? total / wall : 0.0, rss_self, rss_worker);
+               total, wall, workers.c_str(), wall > 0 ? total / wall : 0.0, rss_self, rss_worker);
   std::printf("%s", summary_tables(records).c_str());
   return 0;
 }
@@ -179,13 +268,13 @@ int eval(const BackendRegistry& backends, int argc, char** argv) {
   for (const FamilyDef& f : families()) families_list += "\n  " + f.name + ": " + f.summary;
 
   RunOptions o;
-  double duration = 0.0;
+  double duration = 0.0, dt = 0.0;
   CLI::App* run = app.add_subcommand("run", "run N trials of a family; families:" + families_list);
   run->add_option("--family", o.family, "scenario family")->required();
   run->add_option("--trials", o.trials, "trials per engine (push-bisect: that many evenly spaced directions)")
       ->required();
   run->add_option("--backend", o.backend,
-                  "engine: " + fmt::format("{}", fmt::join(backends.names(), "|")) + "|all")
+                  "engine: " + fmt::format("{}", fmt::join(backends.names(), "|")) + "|all, or a list: ode,bullet")
       ->capture_default_str();
   run->add_option("--jobs", o.jobs, "trials run in parallel, each in a worker process (default: hardware threads)")
       ->capture_default_str();
@@ -200,6 +289,18 @@ int eval(const BackendRegistry& backends, int argc, char** argv) {
                   "human-feet character; default: each family's built-in walk)");
   run->add_option("--contact", o.contact, "foot-ground contact: engine|penalty (the seed's penalty model)")
       ->capture_default_str();
+  run->add_option("--dt", dt, "physics and control time step of every run [s] (default 1/2000)");
+  run->add_option("--walk-controller", o.walk_controller, "walk controller file of every run (default built in)");
+  run->add_option("--skill", o.skill, "skill file of the kick or dribble families (default built in)");
+  run->add_option("--launcher", o.launcher,
+                  "where the trials run: local (worker processes, --jobs) or slurm (an sbatch array job)")
+      ->capture_default_str();
+  run->add_option("--slurm-tasks", o.slurm_tasks, "slurm: array tasks, each a shard (default: one per trial, at most 64)");
+  run->add_option("--slurm-cpus", o.slurm_cpus, "slurm: CPUs per task, and each task's --jobs")->capture_default_str();
+  run->add_option("--slurm-dir", o.slurm_dir,
+                  "slurm: directory for the job script, shards and logs, on a file system the nodes share "
+                  "(default: a new one here, removed after a successful run)");
+  run->add_option("--sbatch-arg", o.sbatch_args, "slurm: an extra sbatch option, e.g. --sbatch-arg=--partition=long; repeatable");
 
   CLI::App* merge = app.add_subcommand("merge", "combine the JSON lines of shards (or runs) into one table");
   std::vector<std::string> inputs;
@@ -216,6 +317,7 @@ int eval(const BackendRegistry& backends, int argc, char** argv) {
     try {
       if (*run) {
         if (run->count("--duration")) o.duration = duration;
+        if (run->count("--dt")) o.dt = dt;
         return run_command(o, backends);
       }
       if (*check) return check_command(check_inputs);

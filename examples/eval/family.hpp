@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ranges.hpp"
+#include "run_overrides.hpp"
 #include "soccerbiped/world/backend_registry.hpp"
 #include "soccerbiped/world/penalty_ground.hpp"
 #include "trial_record.hpp"
@@ -36,10 +37,8 @@ struct TrialInput {
   std::uint32_t seed = 0;        ///< world seed (drawn first from the trial's generator)
   TrialRng* rng = nullptr;       ///< this trial's own generator, for its parameters
   const BackendRegistry* backends = nullptr;
-  /// --balance: "" (the default walk), "simbicon" or "capture-point" (apply_balance_choice).
-  std::string balance;
-  /// --contact: the feet's ground contact model.
-  ContactModel contact = ContactModel::kEngine;
+  /// --balance, --contact, --dt and the walk and skill files of the batch (never null).
+  const RunOverrides* overrides = nullptr;
 };
 
 struct TrialResult {
@@ -68,6 +67,9 @@ struct FamilyDef {
   std::string name;
   std::string summary;             ///< one line: what a trial is, what success means
   std::vector<Metric> metrics;     ///< table columns, in order
+  /// The skill its trials run ("kick", "dribble"), or empty for a walk family
+  /// (which then takes no --skill).
+  std::string skill;
   /// Validates the family's ranges section and the settings (throws DataError
   /// naming the file and JSON path, or the option) and returns the trial function.
   std::function<TrialFn(const RangesSection&, const RunSettings&)> configure;

@@ -15,7 +15,6 @@
 
 #include <fmt/format.h>
 
-#include "soccerbiped_programs/balance_choice.hpp"
 
 #include "families.hpp"
 #include "soccerbiped/model/data_error.hpp"
@@ -64,8 +63,7 @@ TrialResult run_trial(const FootstepRanges& g, const TrialInput& in) {
     s.footstep_plan.emplace_back(length, width);
     if (g.turn) s.footstep_turns.push_back(in.rng->uniform(g.turn->lower, g.turn->upper));
   }
-  apply_balance_choice(in.balance, false, &s);
-  s.contact = in.contact;
+  in.overrides->apply(&s);
   const ScenarioReport r = run_scenario(s, *in.backends);
 
   std::vector<double> misses;  // [m], in plan order
@@ -105,8 +103,7 @@ TrialResult run_trial(const FootstepRanges& g, const TrialInput& in) {
   out.non_finite = non_finite_numbers(r);
   // fmt's "{}" prints the shortest text that reads back as the same double.
   out.replay = fmt::format("soccerbiped-walk --backend {} --duration {} --seed {}", in.backend, g.duration, in.seed);
-  if (!in.balance.empty()) out.replay += " --balance " + in.balance;
-  if (in.contact != ContactModel::kEngine) out.replay += fmt::format(" --contact {}", contact_model_name(in.contact));
+  out.replay += in.overrides->replay_options(ReplayProgram::kWalk);
   for (std::size_t k = 0; k < s.footstep_plan.size(); ++k) {
     const Eigen::Vector2d& f = s.footstep_plan[k];
     out.replay += g.turn ? fmt::format(" --footstep {},{},{}", f.x(), f.y(), s.footstep_turns[k])

@@ -50,8 +50,7 @@ class Bisection {
       w.backend = in_.backend;
       w.duration = g_.duration;
       w.seed = in_.seed;
-      w.balance = in_.balance;
-      w.contact = in_.contact;
+      w.overrides = in_.overrides;
       w.push_start = g_.push_starts[k];
       w.push_duration = g_.push_duration;
       w.force = force;

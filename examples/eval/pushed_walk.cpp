@@ -5,8 +5,6 @@
 
 #include <fmt/format.h>
 
-#include "soccerbiped_programs/balance_choice.hpp"
-
 namespace soccerbiped::eval {
 
 PushedWalkRun run_pushed_walk(const PushedWalk& w, const BackendRegistry& backends) {
@@ -18,13 +16,11 @@ PushedWalkRun run_pushed_walk(const PushedWalk& w, const BackendRegistry& backen
   const Eigen::Vector3d force_W(w.force * std::cos(w.direction), w.force * std::sin(w.direction), 0.0);
   if (w.force > 0) s.pushes.push_back({w.push_start, w.push_duration, force_W});
   s.blow_up_is_error = false;  // a blown-up trial is recorded as a failure; the batch goes on
-  apply_balance_choice(w.balance, false, &s);
-  s.contact = w.contact;
+  if (w.overrides) w.overrides->apply(&s);
   PushedWalkRun run{run_scenario(s, backends), ""};
   // fmt's "{}" prints the shortest text that reads back as the same double.
   run.replay = fmt::format("soccerbiped-walk --backend {} --duration {} --seed {}", w.backend, w.duration, w.seed);
-  if (!w.balance.empty()) run.replay += " --balance " + w.balance;
-  if (w.contact != ContactModel::kEngine) run.replay += fmt::format(" --contact {}", contact_model_name(w.contact));
+  if (w.overrides) run.replay += w.overrides->replay_options(ReplayProgram::kWalk);
   if (w.force > 0)
     run.replay += fmt::format(" --push {},{},{},0,{}", w.push_start, force_W.x(), force_W.y(), w.push_duration);
   return run;

@@ -9,6 +9,7 @@
 #include "soccerbiped/world/backend_registry.hpp"
 #include "soccerbiped/sim/scenario.hpp"
 #include "soccerbiped/sim/report.hpp"
+#include "run_overrides.hpp"
 
 namespace soccerbiped::eval {
 
@@ -21,8 +22,7 @@ struct PushedWalk {
   double push_duration = 0.2;     ///< [s]
   double force = 0.0;             ///< [N], horizontal
   double direction = 0.0;         ///< [rad] about z from +x (the walking direction)
-  std::string balance;            ///< --balance of the walk program
-  ContactModel contact = ContactModel::kEngine;  ///< --contact
+  const RunOverrides* overrides = nullptr;  ///< the batch's (--balance, --contact, --dt, walk file); may be null
 };
 
 struct PushedWalkRun {

@@ -8,7 +8,6 @@
 
 #include <fmt/format.h>
 
-#include "soccerbiped_programs/balance_choice.hpp"
 
 #include "families.hpp"
 #include "soccerbiped/sim/scenario.hpp"
@@ -60,8 +59,7 @@ TrialResult run_soccer(const std::string& family, ScenarioSkill skill, const Soc
     where = fmt::format("--goal {},{} --goal-width {}", set.goal_W.x(), set.goal_W.y(), set.goal_width);
   }
   s.blow_up_is_error = false;  // a blown-up trial is recorded as a failure; the batch goes on
-  apply_balance_choice(in.balance, false, &s);
-  s.contact = in.contact;
+  in.overrides->apply(&s);
   const ScenarioReport r = run_scenario(s, *in.backends);
   TrialResult out;
   out.params = {{"ball", {set.ball_W.x(), set.ball_W.y()}},
@@ -101,8 +99,7 @@ TrialResult run_soccer(const std::string& family, ScenarioSkill skill, const Soc
                            set.ball_v_W.isZero() ? std::string()
                                                  : fmt::format(",{},{}", set.ball_v_W.x(), set.ball_v_W.y()),
                            where);
-  if (!in.balance.empty()) out.replay += " --balance " + in.balance;
-  if (in.contact != ContactModel::kEngine) out.replay += fmt::format(" --contact {}", contact_model_name(in.contact));
+  out.replay += in.overrides->replay_options(ReplayProgram::kSoccer);
   return out;
 }
 
@@ -146,6 +143,7 @@ FamilyDef soccer_family(const std::string& name, const std::string& summary, Sce
   FamilyDef f;
   f.name = name;
   f.summary = summary;
+  f.skill = skill == ScenarioSkill::kKick ? "kick" : "dribble";
   if (skill == ScenarioSkill::kKick && open_field) {
     f.metrics.push_back({"ball_speed", "ball speed [m/s]", 2});
     f.metrics.push_back({"rest_error", "rest distance error [1]", 3});

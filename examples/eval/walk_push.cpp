@@ -33,8 +33,7 @@ TrialResult run_trial(const WalkPushRanges& g, const TrialInput& in) {
   w.backend = in.backend;
   w.duration = g.duration;
   w.seed = in.seed;
-  w.balance = in.balance;
-  w.contact = in.contact;
+  w.overrides = in.overrides;
   w.force = in.rng->uniform(g.force.lower, g.force.upper);
   const double direction_deg = in.rng->uniform(g.direction_deg.lower, g.direction_deg.upper);
   w.direction = direction_deg * M_PI / 180.0;
