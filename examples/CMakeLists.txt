@@ -70,6 +70,22 @@ foreach(_program walk kick dribble eval)
   install(TARGETS soccerbiped-${_program} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endforeach()
 
+# ---- soccerbiped-optimize: CMA-ES (pagmo2) over walk and skill files -------
+find_package(Pagmo 2.18 QUIET)
+if(Pagmo_FOUND)
+  add_library(soccerbiped_optimize STATIC
+    optimize/candidate_runs.cpp optimize/history.cpp optimize/history_plot.cpp optimize/objective.cpp
+    optimize/search.cpp optimize/study.cpp optimize/validation.cpp)
+  target_include_directories(soccerbiped_optimize PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/optimize)
+  target_link_libraries(soccerbiped_optimize PUBLIC soccerbiped_eval PRIVATE Pagmo::pagmo fmt::fmt)
+  target_compile_options(soccerbiped_optimize PRIVATE -Wall -Wextra)
+  add_executable(soccerbiped-optimize optimize/optimize_program.cpp)
+  target_link_libraries(soccerbiped-optimize PRIVATE soccerbiped_optimize soccerbiped_programs soccerbiped_example_common fmt::fmt)
+  install(TARGETS soccerbiped-optimize RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+else()
+  message(STATUS "pagmo2 not found: soccerbiped-optimize is not built (Debian: libpagmo-dev)")
+endif()
+
 install(TARGETS soccerbiped_programs soccerbiped_example_common soccerbiped_eval soccerbiped_program_support
   EXPORT SoccerBiped_programsTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY programs/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

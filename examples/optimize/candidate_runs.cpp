@@ -1,0 +1,107 @@
+#include "candidate_runs.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "batch.hpp"
+#include "families.hpp"
+#include "ranges.hpp"
+#include "run_overrides.hpp"
+#include "slurm_launcher.hpp"
+#include "soccerbiped/control/walk_controller_loader.hpp"
+#include "soccerbiped/model/character_loader.hpp"
+#include "soccerbiped/model/data_error.hpp"
+#include "soccerbiped/soccer/soccer_controller_loader.hpp"
+
+namespace soccerbiped::optimize {
+namespace {
+
+namespace fs = std::filesystem;
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path);
+  if (!out) throw DataError("--out", path.string(), "cannot open file for writing");
+  out << text;
+}
+
+std::vector<eval::TrialRecord> run_local(const Study& study, const CandidateFiles& files, std::uint64_t seed,
+                                         int trials, int jobs, const BackendRegistry& backends) {
+  eval::BatchPlan plan;
+  plan.family = &eval::find_family(study.family);
+  plan.trial = plan.family->configure(eval::RangesFile::builtin().section(study.family), eval::RunSettings{});
+  plan.backends = study.engines;
+  plan.trials = trials;
+  plan.base_seed = seed;
+  plan.jobs = jobs;
+  plan.overrides.balance = study.balance;
+  plan.overrides.dt = study.dt;
+  plan.overrides.walk_json = files.walk_json;
+  plan.overrides.walk_path = "candidate walk file";
+  if (!files.skill_json.empty()) plan.overrides.skill = parse_soccer_controller(files.skill_json, "candidate skill file");
+  return eval::run_batch(plan, backends);
+}
+
+std::vector<eval::TrialRecord> run_slurm(const Study& study, const CandidateFiles& files, std::uint64_t seed,
+                                         int trials, const Launcher& launcher, const BackendRegistry& backends,
+                                         const fs::path& dir) {
+  fs::create_directories(dir);
+  eval::SlurmLaunch l;
+  l.program = launcher.eval_program;
+  l.run_args = {"run", "--family", study.family, "--trials", std::to_string(trials), "--backend",
+                fmt::format("{}", fmt::join(study.engines, ",")), "--seed", std::to_string(seed)};
+  if (!study.balance.empty()) l.run_args.insert(l.run_args.end(), {"--balance", study.balance});
+  if (study.dt) l.run_args.insert(l.run_args.end(), {"--dt", fmt::format("{}", *study.dt)});
+  write_text(dir / "walk.json", files.walk_json);
+  l.run_args.insert(l.run_args.end(), {"--walk-controller", (dir / "walk.json").string()});
+  if (!files.skill_json.empty()) {
+    write_text(dir / "skill.json", files.skill_json);
+    l.run_args.insert(l.run_args.end(), {"--skill", (dir / "skill.json").string()});
+  }
+  l.trials = trials;
+  l.tasks = launcher.slurm_tasks > 0 ? launcher.slurm_tasks : std::min(trials, 64);
+  l.cpus_per_task = launcher.slurm_cpus;
+  l.sbatch_args = launcher.sbatch_args;
+  l.work_dir = (dir / fmt::format("seed-{}", seed)).string();
+  std::vector<eval::TrialRecord> records = eval::run_on_slurm(l, backends.names());
+  fs::remove_all(l.work_dir);  // kept only when it failed, for its logs
+  return records;
+}
+
+// The loaders' verdict on a candidate's files before any trial runs, with
+// "candidate" in the error's source (the search scores such a candidate as infeasible).
+void check_candidate(const Study& study, const CandidateFiles& files) {
+  const CharacterModel model = study.balance == "capture-point" ? human_feet_character() : default_character();
+  parse_walk_controller(files.walk_json, "candidate walk file", model);
+  if (!files.skill_json.empty()) parse_soccer_controller(files.skill_json, "candidate skill file");
+}
+
+}  // namespace
+
+std::vector<eval::TrialRecord> run_candidate(const Study& study, const CandidateFiles& files,
+                                             const std::vector<std::uint64_t>& seeds, int trials,
+                                             const Launcher& launcher, const BackendRegistry& backends,
+                                             const std::string& files_dir) {
+  check_candidate(study, files);
+  std::vector<eval::TrialRecord> records;
+  for (std::uint64_t seed : seeds) {
+    std::vector<eval::TrialRecord> part = launcher.slurm
+                                              ? run_slurm(study, files, seed, trials, launcher, backends, files_dir)
+                                              : run_local(study, files, seed, trials, launcher.jobs, backends);
+    records.insert(records.end(), std::make_move_iterator(part.begin()), std::make_move_iterator(part.end()));
+  }
+  return records;
+}
+
+std::string sibling_eval_program() {
+  const fs::path eval = fs::path(eval::this_executable()).parent_path() / "soccerbiped-eval";
+  if (::access(eval.c_str(), X_OK) != 0)
+    throw DataError("--launcher", "slurm", fmt::format("{}: soccerbiped-eval not found beside this program", eval.string()));
+  return eval.string();
+}
+
+}  // namespace soccerbiped::optimize

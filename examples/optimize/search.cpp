@@ -1,0 +1,170 @@
+#include "search.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <pagmo/algorithms/cmaes.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+
+#include "history_plot.hpp"
+#include "progress.hpp"
+#include "soccerbiped/model/data_error.hpp"
+
+namespace soccerbiped::optimize {
+namespace {
+
+namespace fs = std::filesystem;
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path);
+  if (!out) throw DataError("--out", path.string(), "cannot open file for writing");
+  out << text;
+}
+
+// Evaluates candidates in the order CMA-ES asks for them, keeps the history
+// and the best files. A resumed run answers the evaluations its history holds
+// from there, after checking CMA-ES asked for the same candidate.
+class Evaluator {
+ public:
+  Evaluator(const Study& study, const SearchOptions& options, const BackendRegistry& backends)
+      : study_(study),
+        options_(options),
+        backends_(backends),
+        history_((fs::path(options.out_dir) / "history.jsonl").string(), study, options.resume),
+        bar_(study.name, (study.generations + 1) * study.population) {}
+
+  double evaluate(const std::vector<double>& unit) {
+    Evaluation e;
+    e.index = static_cast<int>(done_.size());
+    e.generation = e.index / study_.population;
+    e.candidate = e.index % study_.population;
+    for (std::size_t i = 0; i < unit.size(); ++i) {
+      const Parameter& p = study_.parameters[i];
+      e.x.push_back(p.lower + unit[i] * (p.upper - p.lower));
+    }
+    if (e.index < static_cast<int>(history_.resumed().size())) {
+      e = history_.resumed()[e.index];
+      check_replayed(e, unit);
+    } else {
+      run(&e);
+      history_.append(e);
+    }
+    done_.push_back(e);
+    if (e.score.objective < done_[best_].score.objective) best_ = e.index;
+    if (e.index == best_) write_best();
+    bar_.update(e.index + 1);
+    if (e.candidate == study_.population - 1) write_history_svg(study_, done_, fs::path(options_.out_dir) / "history.svg");
+    return e.score.objective;
+  }
+
+  SearchResult result() {
+    bar_.finish();
+    return {done_, best_};
+  }
+  int count() const { return static_cast<int>(done_.size()); }
+
+ private:
+  void run(Evaluation* e) {
+    const auto start = std::chrono::steady_clock::now();
+    const CandidateFiles files = candidate_files(study_, e->x);
+    try {
+      const fs::path dir = fs::path(options_.out_dir) / "runs" / fmt::format("evaluation-{}", e->index);
+      e->score = score_records(study_.objective, study_.engines,
+                               run_candidate(study_, files, study_.seeds, study_.trials, options_.launcher, backends_,
+                                             dir.string()));
+      if (options_.launcher.slurm) fs::remove_all(dir);
+    } catch (const DataError& error) {
+      // A candidate inside the bounds whose file the loaders refuse (a window
+      // turned inside out, say): CMA-ES learns to avoid it.
+      if (error.source().find("candidate") == std::string::npos) throw;
+      e->error = error.what();
+      e->score.objective = kInfeasible;
+    }
+    e->wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+  void check_replayed(const Evaluation& e, const std::vector<double>& unit) const {
+    for (std::size_t i = 0; i < unit.size(); ++i) {
+      const Parameter& p = study_.parameters[i];
+      if (e.x[i] != p.lower + unit[i] * (p.upper - p.lower))
+        throw DataError(options_.out_dir + "/history.jsonl", "",
+                        fmt::format("evaluation {} is not the candidate this study asks for now (was the study "
+                                    "or the program changed?): cannot resume",
+                                    e.index));
+    }
+  }
+
+  void write_best() const {
+    const Evaluation& b = done_[best_];
+    const CandidateFiles files = candidate_files(study_, b.x);
+    const fs::path dir(options_.out_dir);
+    write_text(dir / "best-walk.json", files.walk_json);
+    if (!files.skill_json.empty()) write_text(dir / "best-skill.json", files.skill_json);
+    write_text(dir / "best.json", evaluation_to_json(study_, b).dump(2) + "\n");
+  }
+
+  const Study& study_;
+  const SearchOptions& options_;
+  const BackendRegistry& backends_;
+  HistoryFile history_;
+  eval::ProgressBar bar_;
+  std::vector<Evaluation> done_;
+  int best_ = 0;
+};
+
+// pagmo's user-defined problem: the unit box, one objective. pagmo copies
+// it, so the evaluator is shared.
+struct StudyProblem {
+  std::shared_ptr<Evaluator> evaluator;
+  std::size_t dimension = 0;
+  pagmo::vector_double fitness(const pagmo::vector_double& unit) const { return {evaluator->evaluate(unit)}; }
+  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
+    return {pagmo::vector_double(dimension, 0.0), pagmo::vector_double(dimension, 1.0)};
+  }
+  std::string get_name() const { return "soccerbiped study"; }
+};
+
+// Generation 0: the base values, and population − 1 normal draws around them
+// (step sigma0 in unit coordinates, clipped to the box), from the study's seed.
+void fill_initial_population(const Study& study, pagmo::population* pop) {
+  std::vector<double> base;
+  for (const Parameter& p : study.parameters) base.push_back(std::clamp((p.base - p.lower) / (p.upper - p.lower), 0.0, 1.0));
+  pop->push_back(base);
+  std::mt19937_64 rng(study.search_seed);
+  std::normal_distribution<double> normal(0.0, study.sigma0);
+  for (int k = 1; k < study.population; ++k) {
+    std::vector<double> u = base;
+    for (double& v : u) v = std::clamp(v + normal(rng), 0.0, 1.0);
+    pop->push_back(u);
+  }
+}
+
+}  // namespace
+
+SearchResult run_search(const Study& study, const SearchOptions& options, const BackendRegistry& backends) {
+  std::error_code error;
+  fs::create_directories(options.out_dir, error);
+  if (error || !fs::is_directory(options.out_dir)) throw DataError("--out", options.out_dir, "cannot create directory");
+  auto evaluator = std::make_shared<Evaluator>(study, options, backends);
+  pagmo::problem problem(StudyProblem{evaluator, study.parameters.size()});
+  pagmo::population pop(problem, 0u, study.search_seed);
+  fill_initial_population(study, &pop);
+  // One generation per evolve, keeping CMA-ES's state between them (memory);
+  // ftol = xtol = 0 so a flat generation of a noisy objective never stops it.
+  pagmo::algorithm cmaes(pagmo::cmaes(1u, -1, -1, -1, -1, study.sigma0, 0.0, 0.0, true, true, study.search_seed));
+  for (int g = 1; g <= study.generations; ++g) {
+    pop = cmaes.evolve(pop);
+    if (evaluator->count() != (g + 1) * study.population)
+      throw std::runtime_error(fmt::format("CMA-ES made {} evaluations by generation {}, expected {}",
+                                           evaluator->count(), g, (g + 1) * study.population));
+  }
+  return evaluator->result();
+}
+
+}  // namespace soccerbiped::optimize

@@ -1,0 +1,88 @@
+#pragma once
+// A study: what soccerbiped-optimize searches (named numbers in a walk or
+// skill file, each a JSON pointer with bounds), how a candidate is judged
+// (an eval family's trials on some seeds and engines, reduced to one
+// objective), and how long to search (CMA-ES generations × population).
+// Schema "soccerbiped.study/1"; a fully commented example is
+// libsoccerbiped/docs/optimisation.md.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace soccerbiped::optimize {
+
+/// The file a parameter lives in: the walk controller of every run, or the
+/// skill (kick.json, dribble.json) of a soccer family.
+enum class FileRole { kWalk, kSkill };
+
+struct Parameter {
+  std::string name;        ///< shown in the history and plots; default: the pointer
+  FileRole file = FileRole::kSkill;
+  nlohmann::json::json_pointer pointer;  ///< into that file; must name a number of the base file
+  double lower = 0.0, upper = 0.0;       ///< the search box
+  double base = 0.0;                     ///< the base file's value
+};
+
+/// How one engine's records become a number.
+enum class Statistic {
+  kSuccessRate,     ///< fraction of trials with success
+  kFractionWithin,  ///< fraction of trials with |metric| <= bound (a missing metric is outside)
+  kMedian, kMean, kMin, kMax, kQuantile  ///< of the metric over the trials that have it
+};
+
+struct Objective {
+  Statistic statistic = Statistic::kSuccessRate;
+  std::string metric;          ///< a metric key of the family (not for success_rate)
+  double bound = 0.0;          ///< fraction_within
+  double quantile = 0.5;       ///< quantile
+  bool absolute = false;       ///< use |metric| (e.g. a signed error)
+  bool maximize = true;
+  /// Added per engine, times the fraction of trials that fell, to a minimised
+  /// objective (subtracted from a maximised one).
+  double fall_penalty = 0.0;
+  /// Engines' scores combined by their sum, or by the worst of them.
+  bool worst_engine = false;
+};
+
+struct Study {
+  std::string source;          ///< the file it was read from (errors name it)
+  std::string name;
+  std::string family;
+  std::vector<std::string> engines;
+  int trials = 0;              ///< per engine and seed
+  std::vector<std::uint64_t> seeds;          ///< optimised on
+  std::vector<std::uint64_t> held_out_seeds; ///< for `validate` only, never during the search
+  int held_out_trials = 0;
+  std::optional<double> dt;    ///< the runs' step [s] (default: the eval's 1/2000)
+  std::string balance;         ///< --balance of every run ("" default)
+  std::string walk_base, skill_base;  ///< base files (empty: the built-in ones)
+  std::string walk_text, skill_text;  ///< their text
+  std::vector<Parameter> parameters;
+  Objective objective;
+  int generations = 0;         ///< CMA-ES generations after the initial population
+  int population = 0;          ///< candidates per generation (>= 5, pagmo's CMA-ES)
+  double sigma0 = 0.2;         ///< initial step, in units of each parameter's box
+  std::uint32_t search_seed = 0;
+  nlohmann::json document;     ///< the study as read (stored in the history's first line)
+};
+
+/// Reads and checks a study; throws DataError naming the file and the JSON
+/// path: a pointer that names no number of its file, bounds reversed or not
+/// around the base value, an empty budget, an unknown family, engine or metric.
+Study load_study(const std::string& path, const std::vector<std::string>& known_engines);
+Study parse_study(const std::string& json_text, const std::string& source,
+                  const std::vector<std::string>& known_engines);
+
+/// The walk and skill file texts with the candidate's values written in
+/// (x in the parameters' order, in their own units).
+struct CandidateFiles {
+  std::string walk_json;   ///< the walk file of every run
+  std::string skill_json;  ///< the skill file; empty for a walk family
+};
+CandidateFiles candidate_files(const Study& study, const std::vector<double>& x);
+
+}  // namespace soccerbiped::optimize
