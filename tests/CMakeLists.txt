@@ -247,6 +247,64 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
   endif()
 endif()
 
+# ---- the optimiser: its parts, bad input, resume, determinism ---------------
+if(TARGET soccerbiped-optimize)
+  add_executable(soccerbiped_optimize_tests optimize/test_optimize.cpp)
+  target_link_libraries(soccerbiped_optimize_tests PRIVATE soccerbiped_test_main soccerbiped_optimize)
+  catch_discover_tests(soccerbiped_optimize_tests TEST_PREFIX "optimize: " PROPERTIES LABELS optimize)
+  set(_o soccerbiped-optimize)
+  set(_od ${CMAKE_CURRENT_SOURCE_DIR}/optimize)
+  sb_cli_test("optimize: a parameter that does not exist" ${_o} 2
+    "bad_pointer.json: /parameters/0/pointer: /kick/distance_gain does not exist in the skill file"
+    run ${_od}/bad_pointer.json --out ${CMAKE_CURRENT_BINARY_DIR}/optimize/bad)
+  sb_cli_test("optimize: bounds reversed" ${_o} 2
+    "bad_bounds.json: /parameters/0: bounds reversed or empty: lower 2.5 >= upper 0.5"
+    run ${_od}/bad_bounds.json --out ${CMAKE_CURRENT_BINARY_DIR}/optimize/bad)
+  sb_cli_test("optimize: an empty budget" ${_o} 2
+    "bad_budget.json: /budget/generations: expected a whole number in \\[1, 100000\\], got 0"
+    run ${_od}/bad_budget.json --out ${CMAKE_CURRENT_BINARY_DIR}/optimize/bad)
+  sb_cli_test("optimize: a missing study" ${_o} 2 "/no/such/study.json: cannot open file for reading"
+    run /no/such/study.json --out ${CMAKE_CURRENT_BINARY_DIR}/optimize/bad)
+  sb_cli_test("optimize: unknown launcher" ${_o} 2 "--launcher: pbs: unknown launcher"
+    run ${_od}/tiny_kick_distance.json --out ${CMAKE_CURRENT_BINARY_DIR}/optimize/bad --launcher pbs)
+  sb_cli_test("optimize: validate without held-out seeds" ${_o} 2 "bad_pointer.json: /parameters/0/pointer"
+    validate ${_od}/bad_pointer.json --candidate ${CMAKE_CURRENT_BINARY_DIR}/optimize/bad)
+  # No sbatch on PATH: the launcher says so before anything runs.
+  add_test(NAME "cli: optimize: slurm without sbatch" COMMAND ${CMAKE_COMMAND}
+    -DPROGRAM=${CMAKE_COMMAND} "-DARGS=-E|env|PATH=/nonexistent|$<TARGET_FILE:soccerbiped-optimize>|run|${_od}/tiny_kick_distance.json|--out|${CMAKE_CURRENT_BINARY_DIR}/optimize/bad|--launcher|slurm"
+    -DSTATUS=2 "-DPATTERN=--launcher: slurm: sbatch not found on PATH" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.cmake)
+  add_test(NAME "cli: eval: slurm without sbatch" COMMAND ${CMAKE_COMMAND}
+    -DPROGRAM=${CMAKE_COMMAND} "-DARGS=-E|env|PATH=/nonexistent|$<TARGET_FILE:soccerbiped-eval>|run|--family|kick|--trials|2|--launcher|slurm"
+    -DSTATUS=2 "-DPATTERN=--launcher: slurm: sbatch not found on PATH" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.cmake)
+  set_tests_properties("cli: optimize: slurm without sbatch" "cli: eval: slurm without sbatch" PROPERTIES LABELS cli)
+  add_test(NAME "optimize: an interrupted run resumes to the same history" COMMAND ${CMAKE_COMMAND}
+    -DPROGRAM=$<TARGET_FILE:soccerbiped-optimize> -DSTUDY=${_od}/tiny_kick_distance.json
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/optimize/resume -P ${_od}/optimize_resume.cmake)
+  set_tests_properties("optimize: an interrupted run resumes to the same history" PROPERTIES LABELS optimize)
+endif()
+
+# ---- Slurm: the launchers against the real scheduler, on a local cluster -----
+# A one-node cluster (examples/eval/slurm/local-cluster.sh, needs root and
+# Debian's slurmctld slurmd slurm-client munge) started once for these tests.
+option(SOCCERBIPED_SLURM_TESTS "run the Slurm launcher tests on a local cluster (needs root)" ON)
+if(SOCCERBIPED_SLURM_TESTS AND TARGET soccerbiped-optimize)
+  set(_cluster ${PROJECT_SOURCE_DIR}/examples/eval/slurm/local-cluster.sh)
+  set(_slurm_dir ${CMAKE_CURRENT_BINARY_DIR}/slurm/cluster)
+  add_test(NAME "slurm: start the local cluster" COMMAND bash ${_cluster} start ${_slurm_dir})
+  add_test(NAME "slurm: stop the local cluster" COMMAND bash ${_cluster} stop ${_slurm_dir})
+  set_tests_properties("slurm: start the local cluster" PROPERTIES FIXTURES_SETUP slurm LABELS slurm)
+  set_tests_properties("slurm: stop the local cluster" PROPERTIES FIXTURES_CLEANUP slurm LABELS slurm)
+  add_test(NAME "slurm: eval kick on every engine, records identical to local" COMMAND ${CMAKE_COMMAND}
+    -DPROGRAM=$<TARGET_FILE:soccerbiped-eval> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/slurm/eval
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_eval.cmake)
+  add_test(NAME "slurm: a 2-generation optimisation, history identical to local" COMMAND ${CMAKE_COMMAND}
+    -DPROGRAM=$<TARGET_FILE:soccerbiped-optimize> -DSTUDY=${CMAKE_CURRENT_SOURCE_DIR}/optimize/tiny_kick_distance.json
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/slurm/optimize -P ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_optimize.cmake)
+  set_tests_properties("slurm: eval kick on every engine, records identical to local"
+    "slurm: a 2-generation optimisation, history identical to local" PROPERTIES
+    FIXTURES_REQUIRED slurm LABELS slurm RESOURCE_LOCK slurm_cluster ENVIRONMENT "SLURM_CONF=${_slurm_dir}/slurm.conf")
+endif()
+
 # ---- the viewer: bad input (no display needed), then screenshots under Xvfb --
 if(TARGET soccerbiped-view)
   set(_v soccerbiped-view)
