@@ -14,8 +14,8 @@ std::string clock_text(double seconds) {
 
 }  // namespace
 
-ProgressBar::ProgressBar(std::string label, int total, std::FILE* out)
-    : label_(std::move(label)), total_(total), out_(out), terminal_(isatty(fileno(out)) != 0),
+ProgressBar::ProgressBar(std::string label, int total, std::FILE* out, std::string unit)
+    : label_(std::move(label)), total_(total), unit_(std::move(unit)), out_(out), terminal_(isatty(fileno(out)) != 0),
       start_(std::chrono::steady_clock::now()) {}
 
 void ProgressBar::update(int done) {
@@ -26,9 +26,9 @@ void ProgressBar::update(int done) {
   if (terminal_) {
     constexpr int kWidth = 30;
     const int filled = static_cast<int>(fraction * kWidth);
-    std::fprintf(out_, "\r%s [%s%s] %d/%d trials, %s elapsed, %s left ", label_.c_str(),
+    std::fprintf(out_, "\r%s [%s%s] %d/%d %s, %s elapsed, %s left ", label_.c_str(),
                  std::string(static_cast<std::size_t>(filled), '#').c_str(),
-                 std::string(static_cast<std::size_t>(kWidth - filled), '.').c_str(), done, total_,
+                 std::string(static_cast<std::size_t>(kWidth - filled), '.').c_str(), done, total_, unit_.c_str(),
                  clock_text(elapsed).c_str(), eta.c_str());
     std::fflush(out_);
     return;
@@ -36,7 +36,7 @@ void ProgressBar::update(int done) {
   const int decile = static_cast<int>(fraction * 10.0);
   if (decile == last_decile_) return;
   last_decile_ = decile;
-  std::fprintf(out_, "%s: %d/%d trials (%.0f%%), %s elapsed, %s left\n", label_.c_str(), done, total_, 100.0 * fraction,
+  std::fprintf(out_, "%s: %d/%d %s (%.0f%%), %s elapsed, %s left\n", label_.c_str(), done, total_, unit_.c_str(), 100.0 * fraction,
                clock_text(elapsed).c_str(), eta.c_str());
 }
 

@@ -10,8 +10,9 @@ namespace soccerbiped::eval {
 
 class ProgressBar {
  public:
-  ProgressBar(std::string label, int total, std::FILE* out = stderr);
-  /// `done` of `total` trials finished.
+  /// `unit` names what is counted ("trials", "evaluations").
+  ProgressBar(std::string label, int total, std::FILE* out = stderr, std::string unit = "trials");
+  /// `done` of `total` finished.
   void update(int done);
   /// Ends the bar's line on a terminal.
   void finish();
@@ -19,6 +20,7 @@ class ProgressBar {
  private:
   std::string label_;
   int total_;
+  std::string unit_;
   std::FILE* out_;
   bool terminal_;
   int last_decile_ = -1;

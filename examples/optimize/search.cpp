@@ -37,7 +37,7 @@ class Evaluator {
         options_(options),
         backends_(backends),
         history_((fs::path(options.out_dir) / "history.jsonl").string(), study, options.resume),
-        bar_(study.name, (study.generations + 1) * study.population) {}
+        bar_(study.name, (study.generations + 1) * study.population, stderr, "evaluations") {}
 
   double evaluate(const std::vector<double>& unit) {
     Evaluation e;
