@@ -115,6 +115,7 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
   sb_cli_test("walk: NaN speed" ${_w} 2 "--speed: must be a finite number" --speed nan --duration 1)
   sb_cli_test("walk: negative duration" ${_w} 2 "--duration: must be > 0" --duration -3)
   sb_cli_test("walk: zero dt" ${_w} 2 "--dt: must be > 0" --dt 0)
+  sb_cli_test("walk: unknown solver" ${_w} 2 "--solver: pgs: unknown solver" --solver pgs --duration 1)
   sb_cli_test("walk: a duration no run needs" ${_w} 2 "--duration: must be <= 1000000 s, got 1e\\+308" --duration 1e308)
   sb_cli_test("walk: a number past double's range in a character file" ${_w} 2
     "character--number-overflow-terminate.json: number out of range"
@@ -212,6 +213,14 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
   sb_cli_test("eval: malformed shard" ${_e} 2 "--shard: half: expected i/n" ${_wp} --shard half)
   sb_cli_test("eval: unknown backend" ${_e} 2 "--backend: physx: unknown backend 'physx' \\(built: " ${_wp} --backend physx)
   sb_cli_test("eval: unknown backend in a list" ${_e} 2 "--backend: ode,physx: unknown backend 'physx'" ${_wp} --backend ode,physx)
+  sb_cli_test("eval: unknown solver" ${_e} 2 "--solver: lcp: unknown solver \\(expected exact or iterative\\)" ${_wp} --solver lcp)
+  sb_cli_test("eval: negative solver iterations" ${_e} 2 "--solver-iterations: must be in \\[1, 10000\\]" ${_wp} --solver-iterations -1)
+  sb_cli_test("eval: a skill for a walk family" ${_e} 2 "--skill: k.json: the walk-push family runs no skill" ${_wp} --skill k.json)
+  sb_cli_test("eval: a step too coarse" ${_e} 2 "--dt: must be in \\[1e-06, 0.01\\] s, got 0.5" ${_wp} --dt 0.5)
+  sb_cli_test("eval: unreadable walk controller" ${_e} 2 "--walk-controller: /no/such/walk.json: cannot open file for reading"
+    ${_wp} --walk-controller /no/such/walk.json)
+  sb_cli_test("eval: unknown launcher" ${_e} 2 "--launcher: pbs: unknown launcher" ${_wp} --launcher pbs)
+  sb_cli_test("eval: a shard with the slurm launcher" ${_e} 2 "--shard: 0/2: is chosen by --launcher slurm" ${_wp} --shard 0/2 --launcher slurm)
   sb_cli_test("eval: zero jobs" ${_e} 2 "--jobs: must be > 0, got 0" ${_wp} --jobs 0)
   sb_cli_test("eval: duration before the push" ${_e} 2 "--duration: 5 s ends before the latest push" ${_wp} --duration 5)
   sb_cli_test("eval: unwritable output" ${_e} 2 "--out: /no/such/dir/o.jsonl: cannot open file for writing"

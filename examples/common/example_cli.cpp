@@ -37,6 +37,12 @@ void add_common_options(CLI::App& app, CommonOptions& o, const BackendRegistry& 
   app.add_option("--report", o.report, "write the JSON report to FILE, or - for standard output");
   app.add_option("--trace", o.trace, "write a CSV trace (200 Hz) to FILE");
   app.add_option("--svg", o.svg, "write a top-down SVG plot of the run to FILE");
+  app.add_option("--solver", o.solver,
+                 "contact solver: exact (ODE's direct dWorldStep) or iterative (ODE's QuickStep; cheaper, less exact; "
+                 "Bullet and MuJoCo are iterative anyway)")
+      ->capture_default_str();
+  app.add_option("--solver-iterations", o.solver_iterations,
+                 "iterations of an iterative solver (Bullet, MuJoCo, ODE's QuickStep; default 50)");
 }
 
 
@@ -60,6 +66,7 @@ void apply_common_options(const CommonOptions& o, const BackendRegistry& backend
     s->pushes.push_back({v[0], v[4], Eigen::Vector3d(v[1], v[2], v[3])});
   }
   s->contact = parse_contact_model(o.contact, "--contact");
+  apply_solver_options(o.solver, o.solver_iterations, &s->world);
   if (!o.character_file.empty()) s->character = load_character_file(o.character_file);
   if (o.balance == "capture-point" && o.character_file.empty()) s->character = human_feet_character();
   const CharacterModel& model = s->character.bodies.empty() ? default_character() : s->character;

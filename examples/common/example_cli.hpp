@@ -25,6 +25,8 @@ struct CommonOptions {
   std::string report;               // FILE or "-"
   std::string trace;
   std::string svg;                  // top-down plot FILE.svg
+  std::string solver = "exact";     // "exact" or "iterative" (ODE's QuickStep)
+  int solver_iterations = 0;        // 0: the world's default
 };
 
 /// The soccer programs' options (dribble, kick).

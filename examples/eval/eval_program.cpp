@@ -54,6 +54,8 @@ struct RunOptions {
   std::string balance;
   std::string contact = "engine";
   std::optional<double> dt;
+  std::string solver = "exact";
+  int solver_iterations = 0;
   std::string walk_controller, skill;
   std::string launcher = "local";
   int slurm_tasks = 0;  // 0: one per trial, at most 64
@@ -75,6 +77,8 @@ std::vector<std::string> task_run_args(const RunOptions& o) {
   add("--skill", o.skill);
   if (o.duration) add("--duration", fmt::format("{}", *o.duration));  // the shortest text that reads back the same
   if (o.dt) add("--dt", fmt::format("{}", *o.dt));
+  add("--solver", o.solver);
+  if (o.solver_iterations > 0) add("--solver-iterations", std::to_string(o.solver_iterations));
   return a;
 }
 
@@ -142,6 +146,10 @@ RunOverrides run_overrides(const RunOptions& o, const FamilyDef& family) {
       throw DataError("--dt", "", fmt::format("must be in [{}, {}] s, got {}", kMinScenarioDt, kMaxEvalDt, *o.dt));
     r.dt = o.dt;
   }
+  r.solver = o.solver;
+  r.solver_iterations = o.solver_iterations;
+  WorldConfig probe;
+  apply_solver_options(o.solver, o.solver_iterations, &probe);  // bad values fail here, not in every trial
   if (!o.skill.empty() && family.skill.empty())
     throw DataError("--skill", o.skill, fmt::format("the {} family runs no skill (only the walk)", family.name));
   load_override_files(o.walk_controller, o.skill, &r);
@@ -290,6 +298,9 @@ int eval(const BackendRegistry& backends, int argc, char** argv) {
   run->add_option("--contact", o.contact, "foot-ground contact: engine|penalty (the seed's penalty model)")
       ->capture_default_str();
   run->add_option("--dt", dt, "physics and control time step of every run [s] (default 1/2000)");
+  run->add_option("--solver", o.solver, "contact solver: exact|iterative (ODE's QuickStep; cheaper, less exact)")
+      ->capture_default_str();
+  run->add_option("--solver-iterations", o.solver_iterations, "iterations of an iterative solver (default 50)");
   run->add_option("--walk-controller", o.walk_controller, "walk controller file of every run (default built in)");
   run->add_option("--skill", o.skill, "skill file of the kick or dribble families (default built in)");
   run->add_option("--launcher", o.launcher,

@@ -4,7 +4,9 @@
 #     as a Slurm array job on 2 CPUs (a local one-node cluster this script
 #     starts and stops; needs root and Debian's slurmctld slurmd slurm-client munge);
 #  2. every family's success rate and real-time factor at 2 kHz and at 1 kHz
-#     (--dt 0.0005 and 0.001) on ODE and Bullet.
+#     (--dt 0.0005 and 0.001) on ODE and Bullet, and at 1 kHz with the cheaper
+#     solver settings (--solver iterative --solver-iterations 20: ODE's QuickStep,
+#     Bullet at 20 iterations instead of 50).
 #
 #   bash examples/eval/make-throughput.sh [BUILD_DIR]     (default: build)
 #
@@ -62,9 +64,10 @@ families=("walk-push ${WALK_PUSH:-20}" "push-bisect ${PUSH_BISECT:-4}" "footstep
           "dribble ${DRIBBLE:-10}" "moving-ball ${MOVING_BALL:-10}")
 for f in "${families[@]}"; do
   set -- $f
-  for dt in 0.0005 0.001; do
-    "$evaluate" run --family "$1" --trials "$2" --backend "$engines" --seed "$seed" --jobs 2 --dt "$dt" \
-      --out "$work/$1-$dt.jsonl" >/dev/null 2>&1
+  for config in "2k --dt 0.0005" "1k --dt 0.001" "1k-cheap --dt 0.001 --solver iterative --solver-iterations 20"; do
+    set -- $f $config
+    "$evaluate" run --family "$1" --trials "$2" --backend "$engines" --seed "$seed" --jobs 2 "${@:4}" \
+      --out "$work/$1-$3.jsonl" >/dev/null 2>&1
   done
 done
 
@@ -85,23 +88,26 @@ if launcher_rows:
             "| launcher | trials | wall [s] | trials/s | records |", "|---|---|---|---|---|", *launcher_rows, "",
             "Slurm's cost over local workers is its start-up per array task (~0.5 s here) and the squeue polling; "
             "the records are those of the local run.", ""]
-out += ["## Every family at 2 kHz and 1 kHz", "",
-        "| family | engine | trials | success 2 kHz | success 1 kHz | falls 2 / 1 kHz | real-time 2 kHz | real-time 1 kHz |",
-        "|---|---|---|---|---|---|---|---|"]
+configs = ("2k", "1k", "1k-cheap")
+out += ["## Every family at 2 kHz, 1 kHz, and 1 kHz with the cheaper solvers", "",
+        "The cheaper solvers: `--solver iterative --solver-iterations 20` (ODE's QuickStep instead of its "
+        "direct solver; Bullet at 20 iterations instead of 50).", "",
+        "| family | engine | trials | success 2 kHz / 1 kHz / 1 kHz cheap | falls | real-time 2 kHz / 1 kHz / 1 kHz cheap |",
+        "|---|---|---|---|---|---|"]
+rate = lambda rs: f"{sum(r['success'] for r in rs)}/{len(rs)}"
+falls = lambda rs: str(sum(r["fell"] for r in rs))
+rtf = lambda rs: f"{statistics.median(r['sim_time'] / r['wall_time'] for r in rs if r['wall_time'] > 0):.1f}×"
 for fam in order:
     runs = {}
-    for dt in ("0.0005", "0.001"):
-        path = f"{work}/{fam}-{dt}.jsonl"
-        runs[dt] = [json.loads(l) for l in open(path)] if os.path.exists(path) else []
+    for c in configs:
+        path = f"{work}/{fam}-{c}.jsonl"
+        runs[c] = [json.loads(l) for l in open(path)] if os.path.exists(path) else []
     for e in engines:
-        a = [r for r in runs["0.0005"] if r["backend"] == e]
-        b = [r for r in runs["0.001"] if r["backend"] == e]
-        if not a or not b:
+        mine = [[r for r in runs[c] if r["backend"] == e] for c in configs]
+        if not all(mine):
             continue
-        rate = lambda rs: f"{sum(r['success'] for r in rs)}/{len(rs)}"
-        falls = lambda rs: sum(r["fell"] for r in rs)
-        rtf = lambda rs: statistics.median(r["sim_time"] / r["wall_time"] for r in rs if r["wall_time"] > 0)
-        out.append(f"| {fam} | {e} | {len(a)} | {rate(a)} | {rate(b)} | {falls(a)} / {falls(b)} | {rtf(a):.1f}× | {rtf(b):.1f}× |")
+        out.append(f"| {fam} | {e} | {len(mine[0])} | {' / '.join(map(rate, mine))} | {' / '.join(map(falls, mine))} "
+                   f"| {' / '.join(map(rtf, mine))} |")
 open(results, "w").write("\n".join(out) + "\n")
 print("\n".join(out))
 PY

@@ -10,6 +10,7 @@
 #include "soccerbiped/model/data_error.hpp"
 #include "soccerbiped/soccer/soccer_controller_loader.hpp"
 #include "soccerbiped_programs/balance_choice.hpp"
+#include "soccerbiped_programs/cli_values.hpp"
 
 namespace soccerbiped::eval {
 namespace {
@@ -34,6 +35,7 @@ void RunOverrides::apply(Scenario* s) const {
   if (skill) s->soccer = *skill;
   s->contact = contact;
   if (dt) s->dt = *dt;
+  apply_solver_options(solver, solver_iterations, &s->world);
 }
 
 std::string RunOverrides::replay_options(ReplayProgram program) const {
@@ -41,6 +43,8 @@ std::string RunOverrides::replay_options(ReplayProgram program) const {
   if (!balance.empty()) options += " --balance " + balance;
   if (contact != ContactModel::kEngine) options += fmt::format(" --contact {}", contact_model_name(contact));
   if (dt) options += fmt::format(" --dt {}", *dt);  // the shortest text that reads back as the same double
+  if (solver != "exact") options += " --solver " + solver;
+  if (solver_iterations > 0) options += fmt::format(" --solver-iterations {}", solver_iterations);
   if (!walk_path.empty())
     options += (program == ReplayProgram::kWalk ? " --controller " : " --walk-controller ") + walk_path;
   if (!skill_path.empty()) options += " --controller " + skill_path;

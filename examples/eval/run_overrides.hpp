@@ -22,6 +22,8 @@ struct RunOverrides {
   std::string balance;                           ///< --balance: "", simbicon or capture-point
   ContactModel contact = ContactModel::kEngine;  ///< --contact
   std::optional<double> dt;                      ///< --dt: physics and control step [s]
+  std::string solver = "exact";                  ///< --solver: exact or iterative (ODE's QuickStep)
+  int solver_iterations = 0;                     ///< --solver-iterations (0: the world's default)
   /// --walk-controller: the walk file's text and where it came from. Kept as
   /// text: a walk file is read for the character it drives, which --balance may change.
   std::string walk_json, walk_path;

@@ -40,6 +40,8 @@ std::vector<eval::TrialRecord> run_local(const Study& study, const CandidateFile
   plan.jobs = jobs;
   plan.overrides.balance = study.balance;
   plan.overrides.dt = study.dt;
+  plan.overrides.solver = study.solver;
+  plan.overrides.solver_iterations = study.solver_iterations;
   plan.overrides.walk_json = files.walk_json;
   plan.overrides.walk_path = "candidate walk file";
   if (!files.skill_json.empty()) plan.overrides.skill = parse_soccer_controller(files.skill_json, "candidate skill file");
@@ -56,6 +58,9 @@ std::vector<eval::TrialRecord> run_slurm(const Study& study, const CandidateFile
                 fmt::format("{}", fmt::join(study.engines, ",")), "--seed", std::to_string(seed)};
   if (!study.balance.empty()) l.run_args.insert(l.run_args.end(), {"--balance", study.balance});
   if (study.dt) l.run_args.insert(l.run_args.end(), {"--dt", fmt::format("{}", *study.dt)});
+  l.run_args.insert(l.run_args.end(), {"--solver", study.solver});
+  if (study.solver_iterations > 0)
+    l.run_args.insert(l.run_args.end(), {"--solver-iterations", std::to_string(study.solver_iterations)});
   write_text(dir / "walk.json", files.walk_json);
   l.run_args.insert(l.run_args.end(), {"--walk-controller", (dir / "walk.json").string()});
   if (!files.skill_json.empty()) {

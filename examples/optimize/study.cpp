@@ -189,7 +189,7 @@ Study parse_study(const std::string& text, const std::string& source, const std:
   s.document = parse_json_text(text, source);
   const json& j = s.document;
   r.allow_only(j, "", {"schema", "name", "description", "family", "engines", "trials", "seeds", "held_out",
-                       "dt", "balance", "files", "parameters", "objective", "budget", "cmaes"});
+                       "dt", "balance", "solver", "solver_iterations", "files", "parameters", "objective", "budget", "cmaes"});
   if (r.text(j, "", "schema") != "soccerbiped.study/1") r.fail("/schema", "expected \"soccerbiped.study/1\"");
   s.name = r.text(j, "", "name");
   s.family = r.text(j, "", "family");
@@ -228,6 +228,11 @@ Study parse_study(const std::string& text, const std::string& source, const std:
   s.balance = r.text(j, "", "balance", "");
   if (!s.balance.empty() && s.balance != "simbicon" && s.balance != "capture-point")
     r.fail("/balance", fmt::format("expected simbicon or capture-point, got '{}'", s.balance));
+
+  s.solver = r.text(j, "", "solver", "exact");
+  if (s.solver != "exact" && s.solver != "iterative")
+    r.fail("/solver", fmt::format("expected exact or iterative, got '{}'", s.solver));
+  s.solver_iterations = r.whole(j, "", "solver_iterations", 1, 10000, 0);
 
   const std::string dir = source.find('/') == std::string::npos ? "" : source.substr(0, source.rfind('/') + 1);
   const json files = j.contains("files") ? j["files"] : json::object();

@@ -59,6 +59,8 @@ struct Study {
   int held_out_trials = 0;
   std::optional<double> dt;    ///< the runs' step [s] (default: the eval's 1/2000)
   std::string balance;         ///< --balance of every run ("" default)
+  std::string solver = "exact";  ///< --solver of every run (exact, iterative)
+  int solver_iterations = 0;   ///< --solver-iterations (0: the default)
   std::string walk_base, skill_base;  ///< base files (empty: the built-in ones)
   std::string walk_text, skill_text;  ///< their text
   std::vector<Parameter> parameters;

@@ -233,7 +233,12 @@ class OdeWorld final : public World {
     used_contacts_ = 0;
     dt_ = dt;  // the contacts' ERP and CFM depend on it
     dSpaceCollide(space_, this, &OdeWorld::near_callback);
-    dWorldStep(world_, dt);
+    if (config_.iterative_solver) {
+      dWorldSetQuickStepNumIterations(world_, config_.solver_iterations);
+      dWorldQuickStep(world_, dt);
+    } else {
+      dWorldStep(world_, dt);
+    }
     gather_contact_forces();
     dJointGroupEmpty(contact_group_);
     time_ += dt;

@@ -40,4 +40,13 @@ double require_positive(double value, const std::string& option) {
   return value;
 }
 
+void apply_solver_options(const std::string& solver, int iterations, WorldConfig* world) {
+  if (solver != "exact" && solver != "iterative")
+    throw DataError("--solver", solver, "unknown solver (expected exact or iterative)");
+  world->iterative_solver = solver == "iterative";
+  if (iterations < 0 || iterations > 10000)
+    throw DataError("--solver-iterations", "", fmt::format("must be in [1, 10000] (or 0: the default), got {}", iterations));
+  if (iterations > 0) world->solver_iterations = iterations;
+}
+
 }  // namespace soccerbiped

@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include "soccerbiped/world/world_config.hpp"
+
 namespace soccerbiped {
 
 /// Parses "a,b,c" into exactly `count` finite numbers. Throws DataError whose
@@ -18,5 +20,9 @@ std::vector<double> parse_number_list(const std::string& text, std::size_t count
 double require_finite(double value, const std::string& option);
 /// > 0 and finite.
 double require_positive(double value, const std::string& option);
+
+/// --solver exact|iterative and --solver-iterations N (0: keep the world's)
+/// into `world`; throws DataError naming the option.
+void apply_solver_options(const std::string& solver, int iterations, WorldConfig* world);
 
 }  // namespace soccerbiped

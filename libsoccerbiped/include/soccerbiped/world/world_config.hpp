@@ -29,8 +29,12 @@ struct WorldConfig {
   /// from the same approach, at 0.02 within 2%.
   ContactMaterial ball_character{0.5, 0.65, 0.1, 4e7, 9.8e5};
   ContactMaterial ball_other{0.4, 0.65, 0.1, 4e8, 8e5};       ///< ball vs static box (posts, bar)
-  /// Iterations of an iterative contact solver (Bullet). ODE uses its direct solver.
+  /// Iterations of an iterative contact solver (Bullet, MuJoCo; ODE with iterative_solver).
   int solver_iterations = 50;
+  /// ODE: solve contacts and joints iteratively (dWorldQuickStep, solver_iterations
+  /// sweeps) instead of exactly (dWorldStep): cheaper per step, less exact. The
+  /// other engines' solvers are iterative already; they ignore it.
+  bool iterative_solver = false;
   /// Seed for any engine-internal randomness (ODE's constraint order); reset with the world.
   std::uint32_t seed = 0;
 
