@@ -13,6 +13,21 @@ namespace {
 
 constexpr double kWidth = 640, kHeight = 400, kLeft = 70, kRight = 20, kTop = 40, kBottom = 50;
 
+// What the score is, in words: "0.85-quantile of |rest_error|", "success rate", ...
+std::string objective_label(const Objective& o) {
+  const std::string m = o.absolute ? "|" + o.metric + "|" : o.metric;
+  switch (o.statistic) {
+    case Statistic::kSuccessRate: return "success rate";
+    case Statistic::kFractionWithin: return fmt::format("fraction with {} ≤ {}", m, o.bound);
+    case Statistic::kMedian: return "median " + m;
+    case Statistic::kMean: return "mean " + m;
+    case Statistic::kMin: return "smallest " + m;
+    case Statistic::kMax: return "largest " + m;
+    case Statistic::kQuantile: return fmt::format("{}-quantile of {}", o.quantile, m);
+  }
+  return m;
+}
+
 // The score as the study means it: the objective with a maximised statistic's sign turned back.
 double score(const Study& s, const Evaluation& e) { return s.objective.maximize ? -e.score.objective : e.score.objective; }
 
@@ -42,18 +57,21 @@ std::string history_svg(const Study& study, const std::vector<Evaluation>& evalu
   std::string svg = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" font-family=\"sans-serif\" "
       "font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-      "<text x=\"{}\" y=\"22\" font-size=\"14\">{}: {} ({} over {})</text>\n",
+      "<text x=\"{}\" y=\"22\" font-size=\"14\">{}: {} {} of {}{}</text>\n",
       kWidth, kHeight, kLeft, study.name, study.objective.maximize ? "maximised" : "minimised",
-      study.objective.metric.empty() ? "success rate" : study.objective.metric, study.family);
+      objective_label(study.objective), study.family,
+      study.engines.size() > 1 ? (study.objective.worst_engine ? ", worst engine" : ", summed over engines") : "");
   // Axes with five ticks each.
   svg += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"black\"/>\n", kLeft, kTop, kHeight - kBottom);
   svg += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"black\"/>\n", kLeft, kHeight - kBottom,
                      kWidth - kRight);
   for (int k = 0; k <= 4; ++k) {
-    const double v = lo + k * (hi - lo) / 4, g = k * last_generation / 4.0;
+    const double v = lo + k * (hi - lo) / 4;
     svg += fmt::format("<text x=\"{}\" y=\"{:.1f}\" text-anchor=\"end\">{:.3g}</text>\n", kLeft - 6, py(v) + 4, v);
-    svg += fmt::format("<text x=\"{:.1f}\" y=\"{}\" text-anchor=\"middle\">{:.3g}</text>\n", px(g), kHeight - kBottom + 18, g);
   }
+  const int tick = std::max(1, (last_generation + 4) / 5);  // whole generations, at most six ticks
+  for (int g = 0; g <= last_generation; g += tick)
+    svg += fmt::format("<text x=\"{:.1f}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", px(g), kHeight - kBottom + 18, g);
   svg += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">generation</text>\n", (kLeft + kWidth - kRight) / 2,
                      kHeight - 12);
   if (!feasible.empty()) {

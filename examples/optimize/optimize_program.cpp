@@ -2,6 +2,7 @@
 // skill files, each candidate judged by an eval family's trials.
 //   soccerbiped-optimize run study.json --out DIR [--jobs 2 | --launcher slurm] [--resume]
 //   soccerbiped-optimize validate study.json --candidate DIR
+//   soccerbiped-optimize plot study.json --history DIR/history.jsonl --svg plot.svg
 // Exit status: 0 done, 1 a run failed (a Slurm task, say), 2 bad input, 3 internal error.
 
 #include <cstdio>
@@ -14,6 +15,7 @@
 
 #include "example_cli.hpp"
 #include "history.hpp"
+#include "history_plot.hpp"
 #include "search.hpp"
 #include "soccerbiped/model/data_error.hpp"
 #include "soccerbiped/programs/programs.hpp"
@@ -116,8 +118,18 @@ int main(int argc, char** argv) {
   check->add_option("--candidate", candidate_dir, "a run's output directory (its best-walk.json, best-skill.json)")->required();
   add_launch_options(check, &launch);
 
+  std::string history_path, svg_path;
+  CLI::App* plot = app.add_subcommand("plot", "an SVG plot of a history (run writes one as it goes)");
+  plot->add_option("study", study_path, "study file")->required();
+  plot->add_option("--history", history_path, "history.jsonl of a run of that study")->required();
+  plot->add_option("--svg", svg_path, "the SVG file to write")->required();
+
   return examples::guarded_main(app, argc, argv, [&]() -> int {
     const Study study = load_study(study_path, backends.names());
+    if (*plot) {
+      write_history_svg(study, read_history(history_path, study), svg_path);
+      return 0;
+    }
     const Launcher launcher = launcher_of(launch);
     try {
       if (*run) {

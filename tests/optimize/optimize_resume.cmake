@@ -55,3 +55,12 @@ execute_process(COMMAND ${PROGRAM} run ${WORK_DIR}/other.json --out ${WORK_DIR}/
 if(NOT rc EQUAL 2 OR NOT err MATCHES "a history of another study")
   message(FATAL_ERROR "resume with a bad study: exit ${rc}, ${err}")
 endif()
+# `plot` draws a history as the run itself did at its end.
+execute_process(COMMAND ${PROGRAM} run ${STUDY} --out ${WORK_DIR}/whole --resume RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+execute_process(COMMAND ${PROGRAM} plot ${STUDY} --history ${WORK_DIR}/whole/history.jsonl --svg ${WORK_DIR}/plot.svg
+  RESULT_VARIABLE rc ERROR_VARIABLE err)
+file(READ ${WORK_DIR}/plot.svg plotted)
+file(READ ${WORK_DIR}/whole/history.svg written)
+if(NOT rc EQUAL 0 OR NOT plotted STREQUAL written OR NOT plotted MATCHES "<circle")
+  message(FATAL_ERROR "plot: exit ${rc} ${err}, or its SVG differs from the run's")
+endif()
