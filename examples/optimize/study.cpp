@@ -180,6 +180,45 @@ Parameter parse_parameter(const Reader& r, const json& j, const std::string& p, 
   return q;
 }
 
+std::vector<std::string> parse_engines(const Reader& r, const json& engines, const std::vector<std::string>& known) {
+  if (!engines.is_array() || engines.empty()) r.fail("/engines", "expected a non-empty array of engine names");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < engines.size(); ++i) {
+    const std::string e = engines[i].is_string() ? engines[i].get<std::string>() : "";
+    if (std::find(known.begin(), known.end(), e) == known.end())
+      r.fail(fmt::format("/engines/{}", i),
+             fmt::format("unknown engine '{}' (built: {})", engines[i].dump(), fmt::join(known, ", ")));
+    if (std::find(out.begin(), out.end(), e) != out.end())
+      r.fail(fmt::format("/engines/{}", i), fmt::format("'{}' is listed twice", e));
+    out.push_back(e);
+  }
+  return out;
+}
+
+// Held-out seeds judge the result: none of them may be a seed searched on.
+void parse_held_out(const Reader& r, const json& h, Study* s) {
+  r.allow_only(h, "/held_out", {"seeds", "trials"});
+  s->held_out_seeds = r.seeds(h, "/held_out", "seeds", true);
+  s->held_out_trials = r.whole(h, "/held_out", "trials", 1, 100000);
+  for (std::size_t i = 0; i < s->held_out_seeds.size(); ++i)
+    if (std::find(s->seeds.begin(), s->seeds.end(), s->held_out_seeds[i]) != s->seeds.end())
+      r.fail(fmt::format("/held_out/seeds/{}", i),
+             fmt::format("seed {} is also optimised on: held-out seeds must be others", s->held_out_seeds[i]));
+}
+
+// The budget (generations ≥ 1 after the initial one; pagmo's CMA-ES needs ≥ 5 candidates) and CMA-ES's settings.
+void parse_search(const Reader& r, const json& j, Study* s) {
+  const json& budget = r.field(j, "", "budget");
+  r.allow_only(budget, "/budget", {"generations", "population"});
+  s->generations = r.whole(budget, "/budget", "generations", 1, 100000);
+  s->population = r.whole(budget, "/budget", "population", 5, 10000);
+  const json cmaes = j.contains("cmaes") ? j["cmaes"] : json::object();
+  r.allow_only(cmaes, "/cmaes", {"sigma0", "seed"});
+  s->sigma0 = r.number(cmaes, "/cmaes", "sigma0", 0.2);
+  if (!(s->sigma0 > 0 && s->sigma0 <= 1)) r.fail("/cmaes/sigma0", fmt::format("must be in (0, 1], got {}", s->sigma0));
+  s->search_seed = static_cast<std::uint32_t>(r.whole(cmaes, "/cmaes", "seed", 0, 2147483647, 0));
+}
+
 }  // namespace
 
 Study parse_study(const std::string& text, const std::string& source, const std::vector<std::string>& known_engines) {
@@ -197,29 +236,10 @@ Study parse_study(const std::string& text, const std::string& source, const std:
   for (const eval::FamilyDef& f : eval::families())
     if (f.name == s.family) family = &f;
   if (!family) r.fail("/family", fmt::format("unknown family '{}'", s.family));
-  const json& engines = r.field(j, "", "engines");
-  if (!engines.is_array() || engines.empty()) r.fail("/engines", "expected a non-empty array of engine names");
-  for (std::size_t i = 0; i < engines.size(); ++i) {
-    const std::string e = engines[i].is_string() ? engines[i].get<std::string>() : "";
-    if (std::find(known_engines.begin(), known_engines.end(), e) == known_engines.end())
-      r.fail(fmt::format("/engines/{}", i), fmt::format("unknown engine '{}' (built: {})", engines[i].dump(),
-                                                        fmt::join(known_engines, ", ")));
-    if (std::find(s.engines.begin(), s.engines.end(), e) != s.engines.end())
-      r.fail(fmt::format("/engines/{}", i), fmt::format("'{}' is listed twice", e));
-    s.engines.push_back(e);
-  }
+  s.engines = parse_engines(r, r.field(j, "", "engines"), known_engines);
   s.trials = r.whole(j, "", "trials", 1, 100000);
   s.seeds = r.seeds(j, "", "seeds", true);
-  if (j.contains("held_out")) {
-    const json& h = j["held_out"];
-    r.allow_only(h, "/held_out", {"seeds", "trials"});
-    s.held_out_seeds = r.seeds(h, "/held_out", "seeds", true);
-    s.held_out_trials = r.whole(h, "/held_out", "trials", 1, 100000);
-    for (std::size_t i = 0; i < s.held_out_seeds.size(); ++i)
-      if (std::find(s.seeds.begin(), s.seeds.end(), s.held_out_seeds[i]) != s.seeds.end())
-        r.fail(fmt::format("/held_out/seeds/{}", i),
-               fmt::format("seed {} is also optimised on: held-out seeds must be others", s.held_out_seeds[i]));
-  }
+  if (j.contains("held_out")) parse_held_out(r, j["held_out"], &s);
   if (j.contains("dt")) {
     const double dt = r.number(j, "", "dt");
     if (!(dt >= 1e-6 && dt <= 0.01)) r.fail("/dt", fmt::format("must be in [1e-06, 0.01] s, got {}", dt));
@@ -248,15 +268,7 @@ Study parse_study(const std::string& text, const std::string& source, const std:
     s.parameters.push_back(parse_parameter(r, params[i], fmt::format("/parameters/{}", i), s));
   s.objective = parse_objective(r, r.field(j, "", "objective"), *family);
 
-  const json& budget = r.field(j, "", "budget");
-  r.allow_only(budget, "/budget", {"generations", "population"});
-  s.generations = r.whole(budget, "/budget", "generations", 1, 100000);
-  s.population = r.whole(budget, "/budget", "population", 5, 10000);
-  const json cmaes = j.contains("cmaes") ? j["cmaes"] : json::object();
-  r.allow_only(cmaes, "/cmaes", {"sigma0", "seed"});
-  s.sigma0 = r.number(cmaes, "/cmaes", "sigma0", 0.2);
-  if (!(s.sigma0 > 0 && s.sigma0 <= 1)) r.fail("/cmaes/sigma0", fmt::format("must be in (0, 1], got {}", s.sigma0));
-  s.search_seed = static_cast<std::uint32_t>(r.whole(cmaes, "/cmaes", "seed", 0, 2147483647, 0));
+  parse_search(r, j, &s);
   return s;
 }
 
