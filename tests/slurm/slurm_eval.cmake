@@ -26,3 +26,9 @@ list(LENGTH parts p)
 if(NOT p EQUAL 8)
   message(FATAL_ERROR "expected 8 shards from 8 array tasks, found ${p}")
 endif()
+# A submission Slurm refuses (no such partition) fails the run (exit 1) with sbatch's reason.
+execute_process(COMMAND ${PROGRAM} run --family kick --trials 2 --launcher slurm --slurm-dir ${WORK_DIR}/refused
+  --sbatch-arg=--partition=no_such_partition RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "sbatch failed \\(exit 1\\).*partition")
+  message(FATAL_ERROR "a refused submission: exit ${rc}, ${err}")
+endif()
