@@ -49,7 +49,15 @@ std::vector<std::string> complete_lines(const std::string& path, const Study& st
   for (std::size_t end; (end = all.find('\n', start)) != std::string::npos; start = end + 1)
     lines.push_back(all.substr(start, end - start));
   if (lines.empty()) throw DataError(path, "", "empty history (no header line)");
-  if (parse_json_text(lines.front(), path + ":1") != header(study))
+  // The number of generations may differ: it only says where the run stops,
+  // so a run can be cut short or extended.
+  const auto comparable = [](json h) {
+    h["study"]["budget"].erase("generations");
+    return h;
+  };
+  const json found = parse_json_text(lines.front(), path + ":1");
+  if (!found.is_object() || !found.contains("study") || !found["study"].contains("budget") ||
+      comparable(found) != comparable(header(study)))
     throw DataError(path, "", fmt::format("a history of another study (or of another version of {})", study.source));
   return lines;
 }

@@ -35,7 +35,8 @@ class HistoryFile {
   /// Creates `path` with its header; with `resume`, reads the evaluations
   /// already in it instead (keeping every complete line, dropping a partial
   /// last one) and appends after them. Throws DataError when the file is
-  /// another study's, or unreadable.
+  /// another study's (a different number of generations is the same study:
+  /// resuming with more extends a finished run), or unreadable.
   HistoryFile(const std::string& path, const Study& study, bool resume);
   ~HistoryFile();
   HistoryFile(const HistoryFile&) = delete;

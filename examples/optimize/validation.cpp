@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include <fmt/format.h>
 
 #include "objective.hpp"
+#include "soccerbiped/model/data_error.hpp"
 #include "soccerbiped_programs/statistics.hpp"
 
 namespace soccerbiped::optimize {
@@ -24,6 +27,14 @@ std::optional<std::pair<std::size_t, std::size_t>> order_statistic_ranks(std::si
 std::string cell(const Estimate& e) {
   if (e.lower && e.upper) return fmt::format("{:.3g} [{:.3g}, {:.3g}]", e.value, *e.lower, *e.upper);
   return fmt::format("{:.3g}", e.value);
+}
+
+// The held-out trials stay beside the verdict, for `soccerbiped-eval merge` and other statistics.
+void write_records(const std::vector<eval::TrialRecord>& records, const std::string& path) {
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  std::ofstream out(path);
+  if (!out) throw DataError("--candidate", path, "cannot open file for writing");
+  for (const eval::TrialRecord& r : records) out << eval::to_json_line(r) << "\n";
 }
 
 }  // namespace
@@ -60,6 +71,8 @@ std::map<std::string, EngineVerdict> validate(const Study& study, const Candidat
       run_candidate(study, base, study.held_out_seeds, study.held_out_trials, launcher, backends, work_dir + "/base");
   const std::vector<eval::TrialRecord> candidate_records = run_candidate(
       study, candidate, study.held_out_seeds, study.held_out_trials, launcher, backends, work_dir + "/candidate");
+  write_records(base_records, work_dir + "/base.jsonl");
+  write_records(candidate_records, work_dir + "/candidate.jsonl");
   std::map<std::string, EngineVerdict> out;
   for (const std::string& engine : study.engines) {
     const auto of = [&](const std::vector<eval::TrialRecord>& all) {

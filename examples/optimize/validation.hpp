@@ -31,6 +31,7 @@ struct EngineVerdict {
   bool better = false;  ///< the candidate's interval lies beyond the base's, on the better side
 };
 
+/// Writes the trials' records to work_dir/base.jsonl and candidate.jsonl.
 std::map<std::string, EngineVerdict> validate(const Study& study, const CandidateFiles& candidate,
                                               const Launcher& launcher, const BackendRegistry& backends,
                                               const std::string& work_dir);

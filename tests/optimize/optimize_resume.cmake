@@ -55,6 +55,22 @@ execute_process(COMMAND ${PROGRAM} run ${WORK_DIR}/other.json --out ${WORK_DIR}/
 if(NOT rc EQUAL 2 OR NOT err MATCHES "a history of another study")
   message(FATAL_ERROR "resume with a bad study: exit ${rc}, ${err}")
 endif()
+# A finished run resumed with one generation more is extended by it, its
+# evaluations kept as they were.
+file(READ ${STUDY} longer)
+string(REPLACE "\"generations\": 2," "\"generations\": 3," longer "${longer}")
+file(WRITE ${WORK_DIR}/longer.json "${longer}")
+file(COPY ${WORK_DIR}/whole/history.jsonl DESTINATION ${WORK_DIR}/extended)
+execute_process(COMMAND ${PROGRAM} run ${WORK_DIR}/longer.json --out ${WORK_DIR}/extended --resume --jobs 2
+  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+file(STRINGS ${WORK_DIR}/extended/history.jsonl extended)
+list(LENGTH extended n)
+list(SUBLIST extended 1 15 extended_head)
+list(SUBLIST lines 1 15 whole_head)
+if(NOT rc EQUAL 0 OR NOT n EQUAL 21 OR NOT extended_head STREQUAL whole_head)
+  message(FATAL_ERROR "extending by a generation: exit ${rc}, ${n} lines (expected 21), ${err}")
+endif()
+
 # `plot` draws a history as the run itself did at its end.
 execute_process(COMMAND ${PROGRAM} run ${STUDY} --out ${WORK_DIR}/whole --resume RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
 execute_process(COMMAND ${PROGRAM} plot ${STUDY} --history ${WORK_DIR}/whole/history.jsonl --svg ${WORK_DIR}/plot.svg
