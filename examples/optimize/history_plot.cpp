@@ -13,21 +13,6 @@ namespace {
 
 constexpr double kWidth = 640, kHeight = 400, kLeft = 70, kRight = 20, kTop = 40, kBottom = 50;
 
-// What the score is, in words: "0.85-quantile of |rest_error|", "success rate", ...
-std::string objective_label(const Objective& o) {
-  const std::string m = o.absolute ? "|" + o.metric + "|" : o.metric;
-  switch (o.statistic) {
-    case Statistic::kSuccessRate: return "success rate";
-    case Statistic::kFractionWithin: return fmt::format("fraction with {} ≤ {}", m, o.bound);
-    case Statistic::kMedian: return "median " + m;
-    case Statistic::kMean: return "mean " + m;
-    case Statistic::kMin: return "smallest " + m;
-    case Statistic::kMax: return "largest " + m;
-    case Statistic::kQuantile: return fmt::format("{}-quantile of {}", o.quantile, m);
-  }
-  return m;
-}
-
 // The score as the study means it: the objective with a maximised statistic's sign turned back.
 double score(const Study& s, const Evaluation& e) { return s.objective.maximize ? -e.score.objective : e.score.objective; }
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <string>
 
 #include "soccerbiped_programs/statistics.hpp"
 
@@ -33,6 +34,20 @@ double quantile(std::vector<double> v, double q) {
 }
 
 }  // namespace
+
+std::string objective_label(const Objective& o) {
+  const std::string m = o.absolute ? "|" + o.metric + "|" : o.metric;
+  switch (o.statistic) {
+    case Statistic::kSuccessRate: return "success rate";
+    case Statistic::kFractionWithin: return fmt::format("fraction with {} ≤ {}", m, o.bound);
+    case Statistic::kMedian: return "median " + m;
+    case Statistic::kMean: return "mean " + m;
+    case Statistic::kMin: return "smallest " + m;
+    case Statistic::kMax: return "largest " + m;
+    case Statistic::kQuantile: return fmt::format("{}-quantile of {}", o.quantile, m);
+  }
+  return m;
+}
 
 double statistic_of(const Objective& o, const std::vector<const eval::TrialRecord*>& records) {
   const double n = static_cast<double>(records.size());

@@ -25,6 +25,9 @@ struct Score {
   double objective = 0.0;      ///< minimised
 };
 
+/// The statistic in words: "0.85-quantile of |rest_error|", "success rate", ...
+std::string objective_label(const Objective& objective);
+
 /// The statistic of one set of records (one engine's); NaN when no record has the metric.
 double statistic_of(const Objective& objective, const std::vector<const eval::TrialRecord*>& records);
 

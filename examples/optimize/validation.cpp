@@ -92,7 +92,7 @@ std::map<std::string, EngineVerdict> validate(const Study& study, const Candidat
 }
 
 std::string validation_table(const Study& study, const std::map<std::string, EngineVerdict>& verdicts) {
-  const std::string what = study.objective.metric.empty() ? "success rate" : study.objective.metric;
+  const std::string what = objective_label(study.objective);
   std::string md = fmt::format(
       "### {} on held-out seeds\n\n| engine | trials | base: {} [95%] | candidate [95%] | falls base / candidate | "
       "better outside both intervals |\n|---|---|---|---|---|---|\n",
