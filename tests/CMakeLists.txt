@@ -216,7 +216,7 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
   sb_cli_test("eval: unknown solver" ${_e} 2 "--solver: lcp: unknown solver \\(expected exact or iterative\\)" ${_wp} --solver lcp)
   sb_cli_test("eval: negative solver iterations" ${_e} 2 "--solver-iterations: must be in \\[1, 10000\\]" ${_wp} --solver-iterations -1)
   sb_cli_test("eval: a skill for a walk family" ${_e} 2 "--skill: k.json: the walk-push family runs no skill" ${_wp} --skill k.json)
-  sb_cli_test("eval: a step too coarse" ${_e} 2 "--dt: must be in \\[1e-06, 0.01\\] s, got 0.5" ${_wp} --dt 0.5)
+  sb_cli_test("eval: a step too coarse" ${_e} 2 "--dt: must be in \\[1e-05, 0.01\\] s, got 0.5" ${_wp} --dt 0.5)
   sb_cli_test("eval: unreadable walk controller" ${_e} 2 "--walk-controller: /no/such/walk.json: cannot open file for reading"
     ${_wp} --walk-controller /no/such/walk.json)
   sb_cli_test("eval: unknown launcher" ${_e} 2 "--launcher: pbs: unknown launcher" ${_wp} --launcher pbs)
@@ -286,6 +286,11 @@ if(TARGET soccerbiped-optimize)
     -DPROGRAM=${CMAKE_COMMAND} "-DARGS=-E|env|PATH=/nonexistent|$<TARGET_FILE:soccerbiped-eval>|run|--family|kick|--trials|2|--launcher|slurm"
     -DSTATUS=2 "-DPATTERN=--launcher: slurm: sbatch not found on PATH" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.cmake)
   set_tests_properties("cli: optimize: slurm without sbatch" "cli: eval: slurm without sbatch" PROPERTIES LABELS cli)
+  file(GLOB _studies ${PROJECT_SOURCE_DIR}/examples/optimize/studies/*.json)
+  foreach(_study IN LISTS _studies)
+    get_filename_component(_name ${_study} NAME)
+    sb_cli_test("optimize: the shipped study ${_name} reads" ${_o} 0 "" check ${_study})
+  endforeach()
   add_test(NAME "optimize: an interrupted run resumes to the same history" COMMAND ${CMAKE_COMMAND}
     -DPROGRAM=$<TARGET_FILE:soccerbiped-optimize> -DSTUDY=${_od}/tiny_kick_distance.json
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/optimize/resume -P ${_od}/optimize_resume.cmake)

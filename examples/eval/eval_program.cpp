@@ -14,8 +14,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -27,7 +27,6 @@
 #include <fmt/ranges.h>
 
 #include "batch.hpp"
-#include "slurm_launcher.hpp"
 #include "example_cli.hpp"
 #include "families.hpp"
 #include "progress.hpp"
@@ -35,6 +34,7 @@
 #include "soccerbiped_programs/cli_values.hpp"
 #include "soccerbiped/model/data_error.hpp"
 #include "soccerbiped/programs/programs.hpp"
+#include "slurm_launcher.hpp"
 #include "summary.hpp"
 
 using namespace soccerbiped;
@@ -42,8 +42,9 @@ using namespace soccerbiped::eval;
 
 namespace {
 
-// A coarser step than 100 Hz is no control step of this walk.
-constexpr double kMaxEvalDt = 0.01;
+// The programs' range of --dt (a trial's replay must run): coarser than 100 Hz
+// is no control step of this walk, finer than 100 kHz no use needs.
+constexpr double kMinEvalDt = 1e-5, kMaxEvalDt = 0.01;
 
 struct RunOptions {
   std::string family, backend = "ode", ranges_path, out_path, shard = "0/1";
@@ -142,8 +143,8 @@ RunOverrides run_overrides(const RunOptions& o, const FamilyDef& family) {
   r.balance = o.balance;
   r.contact = parse_contact_model(o.contact, "--contact");
   if (o.dt) {
-    if (!(*o.dt >= kMinScenarioDt && *o.dt <= kMaxEvalDt))
-      throw DataError("--dt", "", fmt::format("must be in [{}, {}] s, got {}", kMinScenarioDt, kMaxEvalDt, *o.dt));
+    if (!(*o.dt >= kMinEvalDt && *o.dt <= kMaxEvalDt))
+      throw DataError("--dt", "", fmt::format("must be in [{}, {}] s, got {}", kMinEvalDt, kMaxEvalDt, *o.dt));
     r.dt = o.dt;
   }
   r.solver = o.solver;

@@ -91,7 +91,8 @@ if launcher_rows:
 configs = ("2k", "1k", "1k-cheap")
 out += ["## Every family at 2 kHz, 1 kHz, and 1 kHz with the cheaper solvers", "",
         "The cheaper solvers: `--solver iterative --solver-iterations 20` (ODE's QuickStep instead of its "
-        "direct solver; Bullet at 20 iterations instead of 50).", "",
+        "direct solver; Bullet at 20 iterations instead of 50). `footsteps` runs the default walk, SIMBICON, "
+        "whose steps miss the 3 cm bar by design (RESULTS.md); it is here for its speed.", "",
         "| family | engine | trials | success 2 kHz / 1 kHz / 1 kHz cheap | falls | real-time 2 kHz / 1 kHz / 1 kHz cheap |",
         "|---|---|---|---|---|---|"]
 rate = lambda rs: f"{sum(r['success'] for r in rs)}/{len(rs)}"

@@ -87,6 +87,7 @@ HistoryFile::HistoryFile(const std::string& path, const Study& study, bool resum
     for (std::size_t i = 1; i < kept.size(); ++i)
       resumed_.push_back(
           evaluation_from_json(study, parse_json_text(kept[i], fmt::format("{}:{}", path, i + 1)), fmt::format("{}:{}", path, i + 1)));
+    kept.front() = header(study).dump();  // the budget it now runs to
   } else {
     kept.push_back(header(study).dump());
   }

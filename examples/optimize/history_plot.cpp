@@ -42,10 +42,10 @@ std::string history_svg(const Study& study, const std::vector<Evaluation>& evalu
   std::string svg = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" font-family=\"sans-serif\" "
       "font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-      "<text x=\"{}\" y=\"22\" font-size=\"14\">{}: {} {} of {}{}</text>\n",
-      kWidth, kHeight, kLeft, study.name, study.objective.maximize ? "maximised" : "minimised",
-      objective_label(study.objective), study.family,
-      study.engines.size() > 1 ? (study.objective.worst_engine ? ", worst engine" : ", summed over engines") : "");
+      "<text x=\"{}\" y=\"22\" font-size=\"14\">{}: {}{}, {}</text>\n",
+      kWidth, kHeight, kLeft, study.name, objective_label(study.objective),
+      study.engines.size() > 1 ? (study.objective.worst_engine ? " (worst engine)" : " (summed over engines)") : "",
+      study.objective.maximize ? "maximised" : "minimised");
   // Axes with five ticks each.
   svg += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"black\"/>\n", kLeft, kTop, kHeight - kBottom);
   svg += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"black\"/>\n", kLeft, kHeight - kBottom,

@@ -3,6 +3,7 @@
 //   soccerbiped-optimize run study.json --out DIR [--jobs 2 | --launcher slurm] [--resume]
 //   soccerbiped-optimize validate study.json --candidate DIR
 //   soccerbiped-optimize plot study.json --history DIR/history.jsonl --svg plot.svg
+//   soccerbiped-optimize check study.json      (reads it; lists the parameters and their base values)
 // Exit status: 0 done, 1 a run failed (a Slurm task, say), 2 bad input, 3 internal error.
 
 #include <cstdio>
@@ -124,8 +125,19 @@ int main(int argc, char** argv) {
   plot->add_option("--history", history_path, "history.jsonl of a run of that study")->required();
   plot->add_option("--svg", svg_path, "the SVG file to write")->required();
 
+  CLI::App* dry = app.add_subcommand("check", "read a study and list its parameters with their base values");
+  dry->add_option("study", study_path, "study file")->required();
+
   return examples::guarded_main(app, argc, argv, [&]() -> int {
     const Study study = load_study(study_path, backends.names());
+    if (*dry) {
+      std::printf("%s: %s on %zu engine(s), %d trials × %zu seed(s) per candidate, %d evaluations\n", study.name.c_str(),
+                  study.family.c_str(), study.engines.size(), study.trials, study.seeds.size(),
+                  (study.generations + 1) * study.population);
+      for (const Parameter& p : study.parameters)
+        std::printf("  %s = %g in [%g, %g]\n", p.name.c_str(), p.base, p.lower, p.upper);
+      return 0;
+    }
     if (*plot) {
       write_history_svg(study, read_history(history_path, study), svg_path);
       return 0;

@@ -242,7 +242,7 @@ Study parse_study(const std::string& text, const std::string& source, const std:
   if (j.contains("held_out")) parse_held_out(r, j["held_out"], &s);
   if (j.contains("dt")) {
     const double dt = r.number(j, "", "dt");
-    if (!(dt >= 1e-6 && dt <= 0.01)) r.fail("/dt", fmt::format("must be in [1e-06, 0.01] s, got {}", dt));
+    if (!(dt >= 1e-5 && dt <= 0.01)) r.fail("/dt", fmt::format("must be in [1e-05, 0.01] s, got {}", dt));
     s.dt = dt;
   }
   s.balance = r.text(j, "", "balance", "");

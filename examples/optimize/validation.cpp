@@ -92,7 +92,8 @@ std::map<std::string, EngineVerdict> validate(const Study& study, const Candidat
 }
 
 std::string validation_table(const Study& study, const std::map<std::string, EngineVerdict>& verdicts) {
-  const std::string what = objective_label(study.objective);
+  std::string what = objective_label(study.objective);
+  for (std::size_t at = 0; (at = what.find('|', at)) != std::string::npos; at += 2) what.insert(at, "\\");  // a Markdown cell
   std::string md = fmt::format(
       "### {} on held-out seeds\n\n| engine | trials | base: {} [95%] | candidate [95%] | falls base / candidate | "
       "better outside both intervals |\n|---|---|---|---|---|---|\n",
