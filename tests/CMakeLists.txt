@@ -276,8 +276,9 @@ if(TARGET soccerbiped-optimize)
     run /no/such/study.json --out ${CMAKE_CURRENT_BINARY_DIR}/optimize/bad)
   sb_cli_test("optimize: unknown launcher" ${_o} 2 "--launcher: pbs: unknown launcher"
     run ${_od}/tiny_kick_distance.json --out ${CMAKE_CURRENT_BINARY_DIR}/optimize/bad --launcher pbs)
-  sb_cli_test("optimize: validate without held-out seeds" ${_o} 2 "bad_pointer.json: /parameters/0/pointer"
-    validate ${_od}/bad_pointer.json --candidate ${CMAKE_CURRENT_BINARY_DIR}/optimize/bad)
+  sb_cli_test("optimize: validate without held-out seeds" ${_o} 2
+    "no_held_out.json: /held_out: missing: validate needs held-out seeds"
+    validate ${_od}/no_held_out.json --candidate ${CMAKE_CURRENT_BINARY_DIR}/optimize/bad)
   # No sbatch on PATH: the launcher says so before anything runs.
   add_test(NAME "cli: optimize: slurm without sbatch" COMMAND ${CMAKE_COMMAND}
     -DPROGRAM=${CMAKE_COMMAND} "-DARGS=-E|env|PATH=/nonexistent|$<TARGET_FILE:soccerbiped-optimize>|run|${_od}/tiny_kick_distance.json|--out|${CMAKE_CURRENT_BINARY_DIR}/optimize/bad|--launcher|slurm"
@@ -294,7 +295,11 @@ if(TARGET soccerbiped-optimize)
   add_test(NAME "optimize: an interrupted run resumes to the same history" COMMAND ${CMAKE_COMMAND}
     -DPROGRAM=$<TARGET_FILE:soccerbiped-optimize> -DSTUDY=${_od}/tiny_kick_distance.json
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/optimize/resume -P ${_od}/optimize_resume.cmake)
-  set_tests_properties("optimize: an interrupted run resumes to the same history" PROPERTIES LABELS optimize)
+  add_test(NAME "optimize: the best candidates re-evaluated on fresh seeds give the result" COMMAND ${CMAKE_COMMAND}
+    -DPROGRAM=$<TARGET_FILE:soccerbiped-optimize> -DSTUDY=${_od}/tiny_reevaluate.json
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/optimize/reevaluate -P ${_od}/optimize_reevaluate.cmake)
+  set_tests_properties("optimize: an interrupted run resumes to the same history"
+    "optimize: the best candidates re-evaluated on fresh seeds give the result" PROPERTIES LABELS optimize)
 endif()
 
 # ---- Slurm: the launchers against the real scheduler, on a local cluster -----

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -20,6 +21,9 @@ namespace soccerbiped::eval {
 namespace {
 
 namespace fs = std::filesystem;
+
+// squeue may fail while the controller is busy; this many failures in a row end the wait.
+constexpr int kMaxFailedPolls = 40;
 
 struct CommandResult {
   int status = -1;  ///< exit status, or -1 when it did not exit normally
@@ -113,11 +117,13 @@ int submit(const SlurmLaunch& l, int tasks, const fs::path& dir) {
   return std::stoi(id);
 }
 
-// Slurm's squeue lists a job while any of its tasks is pending or running.
-bool still_queued(int job, const fs::path& dir) {
+// Slurm's squeue lists a job while any of its tasks is pending or running;
+// empty when squeue itself failed (a controller busy or restarting).
+std::optional<bool> still_queued(int job, const fs::path& dir) {
   const CommandResult r =
       run_captured({"squeue", "-h", "-j", std::to_string(job), "-o", "%i"}, (dir / "squeue.err").string());
-  return r.status == 0 && r.out.find_first_not_of(" \n") != std::string::npos;
+  if (r.status != 0) return std::nullopt;
+  return r.out.find_first_not_of(" \n") != std::string::npos;
 }
 
 std::vector<TrialRecord> collect(int tasks, const fs::path& dir, const std::vector<std::string>& backend_order) {
@@ -164,7 +170,13 @@ std::vector<TrialRecord> run_on_slurm(const SlurmLaunch& l, const std::vector<st
   }
   const int job = submit(l, tasks, dir);
   const auto interval = std::chrono::duration<double>(l.poll_interval);
-  while (still_queued(job, dir)) {
+  for (int failed_polls = 0;;) {  // failures in a row
+    const std::optional<bool> queued = still_queued(job, dir);
+    if (queued && !*queued) break;  // every task has ended
+    failed_polls = queued ? 0 : failed_polls + 1;
+    if (failed_polls == kMaxFailedPolls)
+      throw std::runtime_error(fmt::format("squeue failed {} times in a row for job {}: {}", kMaxFailedPolls, job,
+                                           read_file(dir / "squeue.err")));
     if (on_progress) {
       int done = 0;
       for (int k = 0; k < tasks; ++k) done += count_lines(dir / fmt::format("part-{}.jsonl", k));

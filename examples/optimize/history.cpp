@@ -30,6 +30,7 @@ Evaluation evaluation_from_json(const Study& study, const json& j, const std::st
                                  s.at("fall_rate").get<double>(), s.at("success_rate").get<double>(),
                                  s.at("trials").get<int>()};
     if (j.contains("error")) e.error = j.at("error").get<std::string>();
+    if (j.contains("reevaluates")) e.reevaluates = j.at("reevaluates").get<int>();
     e.wall_time = j.at("wall_time").get<double>();
   } catch (const json::exception& ex) {
     throw DataError(where, "", fmt::format("not an evaluation of this study's history: {}", ex.what()));
@@ -76,6 +77,7 @@ json evaluation_to_json(const Study& study, const Evaluation& e) {
   json j = {{"evaluation", e.index}, {"generation", e.generation}, {"candidate", e.candidate}, {"x", x},
             {"objective", e.score.objective}, {"engines", engines}};
   if (!e.error.empty()) j["error"] = e.error;
+  if (e.reevaluates >= 0) j["reevaluates"] = e.reevaluates;
   j["wall_time"] = e.wall_time;
   return j;
 }

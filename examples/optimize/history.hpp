@@ -21,6 +21,9 @@ struct Evaluation {
   int candidate = 0;      ///< within the generation
   std::vector<double> x;  ///< the parameters, in their own units, in the study's order
   Score score;
+  /// A re-evaluation: the index of the search evaluation it runs again on the
+  /// study's re-evaluation seeds (its generation is the last + 1); -1 for a search evaluation.
+  int reevaluates = -1;
   std::string error;      ///< why the candidate could not be run (its objective is then kInfeasible)
   double wall_time = 0.0; ///< [s]
 };

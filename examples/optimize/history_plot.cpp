@@ -21,7 +21,7 @@ double score(const Study& s, const Evaluation& e) { return s.objective.maximize 
 std::string history_svg(const Study& study, const std::vector<Evaluation>& evaluations) {
   std::vector<const Evaluation*> feasible;
   for (const Evaluation& e : evaluations)
-    if (e.error.empty()) feasible.push_back(&e);
+    if (e.error.empty() && e.reevaluates < 0) feasible.push_back(&e);  // re-evaluations score other seeds
   double lo = 0.0, hi = 1.0;
   int last_generation = 1;
   if (!feasible.empty()) {

@@ -73,6 +73,10 @@ std::string summary(const Study& study, const SearchResult& r) {
   const Evaluation& best = r.evaluations[r.best];
   std::string md = fmt::format("### {}: {} evaluations, the best is evaluation {} (generation {})\n\n", study.name,
                                r.evaluations.size(), best.index, best.generation);
+  if (best.reevaluates >= 0)
+    md = fmt::format("### {}: {} evaluations; of the {} best, re-evaluated on fresh seeds, the best is search "
+                     "evaluation {} (its scores below are on the re-evaluation seeds)\n\n",
+                     study.name, r.evaluations.size(), study.reevaluate_top, best.reevaluates);
   std::string heading = "| | objective (minimised) |", rule = "|---|---|";
   for (const std::string& engine : study.engines) {
     heading += fmt::format(" {} statistic | {} falls |", engine, engine);

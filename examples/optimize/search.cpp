@@ -1,5 +1,6 @@
 #include "search.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -37,7 +38,7 @@ class Evaluator {
         options_(options),
         backends_(backends),
         history_((fs::path(options.out_dir) / "history.jsonl").string(), study, options.resume),
-        bar_(study.name, (study.generations + 1) * study.population, stderr, "evaluations") {}
+        bar_(study.name, (study.generations + 1) * study.population + study.reevaluate_top, stderr, "evaluations") {}
 
   double evaluate(const std::vector<double>& unit) {
     Evaluation e;
@@ -48,19 +49,39 @@ class Evaluator {
       const Parameter& p = study_.parameters[i];
       e.x.push_back(p.lower + unit[i] * (p.upper - p.lower));
     }
-    if (e.index < static_cast<int>(history_.resumed().size())) {
-      e = history_.resumed()[e.index];
-      check_replayed(e, unit);
-    } else {
-      run(&e);
-      history_.append(e);
-    }
-    done_.push_back(e);
+    record(&e);
     if (e.score.objective < done_[best_].score.objective) best_ = e.index;
     if (e.index == best_) write_best();
-    bar_.update(e.index + 1);
     if (e.candidate == study_.population - 1) write_history_svg(study_, done_, fs::path(options_.out_dir) / "history.svg");
     return e.score.objective;
+  }
+
+  // After the search: the best distinct candidates again, on fresh seeds; the
+  // best there becomes the result.
+  void reevaluate_top() {
+    if (study_.reevaluate_top == 0) return;
+    std::vector<const Evaluation*> ranked;
+    for (const Evaluation& e : done_)
+      if (e.error.empty() && std::none_of(ranked.begin(), ranked.end(), [&](const Evaluation* r) { return r->x == e.x; }))
+        ranked.push_back(&e);
+    std::stable_sort(ranked.begin(), ranked.end(),
+                     [](const Evaluation* a, const Evaluation* b) { return a->score.objective < b->score.objective; });
+    ranked.resize(std::min<std::size_t>(ranked.size(), static_cast<std::size_t>(study_.reevaluate_top)));
+    std::vector<Evaluation> chosen;  // copies: recording appends to done_
+    for (const Evaluation* r : ranked) chosen.push_back(*r);
+    int best = -1;
+    for (std::size_t k = 0; k < chosen.size(); ++k) {
+      Evaluation e;
+      e.index = static_cast<int>(done_.size());
+      e.generation = study_.generations + 1;
+      e.candidate = static_cast<int>(k);
+      e.x = chosen[k].x;
+      e.reevaluates = chosen[k].index;
+      record(&e);
+      if (best < 0 || e.score.objective < done_[best].score.objective) best = e.index;
+    }
+    best_ = best;
+    write_best();
   }
 
   SearchResult result() {
@@ -70,14 +91,33 @@ class Evaluator {
   int count() const { return static_cast<int>(done_.size()); }
 
  private:
+  // Runs an evaluation, or takes it from the history being resumed (checking
+  // it is the same candidate), and keeps it.
+  void record(Evaluation* e) {
+    if (e->index < static_cast<int>(history_.resumed().size())) {
+      const Evaluation& old = history_.resumed()[e->index];
+      if (old.x != e->x || old.reevaluates != e->reevaluates)
+        throw DataError(options_.out_dir + "/history.jsonl", "",
+                        fmt::format("evaluation {} is not the candidate this study asks for now (was the study "
+                                    "or the program changed?): cannot resume",
+                                    e->index));
+      *e = old;
+    } else {
+      run(e);
+      history_.append(*e);
+    }
+    done_.push_back(*e);
+    bar_.update(e->index + 1);
+  }
+
   void run(Evaluation* e) {
     const auto start = std::chrono::steady_clock::now();
     const CandidateFiles files = candidate_files(study_, e->x);
     try {
       const fs::path dir = fs::path(options_.out_dir) / "runs" / fmt::format("evaluation-{}", e->index);
       e->score = score_records(study_.objective, study_.engines,
-                               run_candidate(study_, files, study_.seeds, study_.trials, options_.launcher, backends_,
-                                             dir.string()));
+                               run_candidate(study_, files, e->reevaluates < 0 ? study_.seeds : study_.reevaluation_seeds,
+                                             study_.trials, options_.launcher, backends_, dir.string()));
       if (options_.launcher.slurm) fs::remove_all(dir);
     } catch (const DataError& error) {
       // A candidate inside the bounds whose file the loaders refuse (a window
@@ -87,17 +127,6 @@ class Evaluator {
       e->score.objective = kInfeasible;
     }
     e->wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
-
-  void check_replayed(const Evaluation& e, const std::vector<double>& unit) const {
-    for (std::size_t i = 0; i < unit.size(); ++i) {
-      const Parameter& p = study_.parameters[i];
-      if (e.x[i] != p.lower + unit[i] * (p.upper - p.lower))
-        throw DataError(options_.out_dir + "/history.jsonl", "",
-                        fmt::format("evaluation {} is not the candidate this study asks for now (was the study "
-                                    "or the program changed?): cannot resume",
-                                    e.index));
-    }
   }
 
   void write_best() const {
@@ -164,6 +193,7 @@ SearchResult run_search(const Study& study, const SearchOptions& options, const 
       throw std::runtime_error(fmt::format("CMA-ES made {} evaluations by generation {}, expected {}",
                                            evaluator->count(), g, (g + 1) * study.population));
   }
+  evaluator->reevaluate_top();
   return evaluator->result();
 }
 

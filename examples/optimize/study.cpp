@@ -206,6 +206,20 @@ void parse_held_out(const Reader& r, const json& h, Study* s) {
              fmt::format("seed {} is also optimised on: held-out seeds must be others", s->held_out_seeds[i]));
 }
 
+// Re-evaluation seeds must be fresh: neither searched on nor held out.
+void parse_reevaluation(const Reader& r, const json& h, Study* s) {
+  r.allow_only(h, "/reevaluate", {"top", "seeds"});
+  s->reevaluate_top = r.whole(h, "/reevaluate", "top", 1, s->population);
+  s->reevaluation_seeds = r.seeds(h, "/reevaluate", "seeds", true);
+  for (std::size_t i = 0; i < s->reevaluation_seeds.size(); ++i) {
+    const std::uint64_t seed = s->reevaluation_seeds[i];
+    const auto in = [&](const std::vector<std::uint64_t>& v) { return std::find(v.begin(), v.end(), seed) != v.end(); };
+    if (in(s->seeds) || in(s->held_out_seeds))
+      r.fail(fmt::format("/reevaluate/seeds/{}", i),
+             fmt::format("seed {} is also searched on or held out: re-evaluation seeds must be others", seed));
+  }
+}
+
 // The budget (generations ≥ 1 after the initial one; pagmo's CMA-ES needs ≥ 5 candidates) and CMA-ES's settings.
 void parse_search(const Reader& r, const json& j, Study* s) {
   const json& budget = r.field(j, "", "budget");
@@ -228,7 +242,7 @@ Study parse_study(const std::string& text, const std::string& source, const std:
   s.document = parse_json_text(text, source);
   const json& j = s.document;
   r.allow_only(j, "", {"schema", "name", "description", "family", "engines", "trials", "seeds", "held_out",
-                       "dt", "balance", "solver", "solver_iterations", "files", "parameters", "objective", "budget", "cmaes"});
+                       "dt", "balance", "solver", "solver_iterations", "files", "reevaluate", "parameters", "objective", "budget", "cmaes"});
   if (r.text(j, "", "schema") != "soccerbiped.study/1") r.fail("/schema", "expected \"soccerbiped.study/1\"");
   s.name = r.text(j, "", "name");
   s.family = r.text(j, "", "family");
@@ -269,6 +283,7 @@ Study parse_study(const std::string& text, const std::string& source, const std:
   s.objective = parse_objective(r, r.field(j, "", "objective"), *family);
 
   parse_search(r, j, &s);
+  if (j.contains("reevaluate")) parse_reevaluation(r, j["reevaluate"], &s);
   return s;
 }
 

@@ -57,6 +57,11 @@ struct Study {
   std::vector<std::uint64_t> seeds;          ///< optimised on
   std::vector<std::uint64_t> held_out_seeds; ///< for `validate` only, never during the search
   int held_out_trials = 0;
+  /// After the search, the `reevaluate_top` best distinct candidates run again
+  /// on these seeds and the best there is the result: the best of many noisy
+  /// evaluations is partly luck (the winner's curse), and fresh seeds take it out.
+  int reevaluate_top = 0;
+  std::vector<std::uint64_t> reevaluation_seeds;
   std::optional<double> dt;    ///< the runs' step [s] (default: the eval's 1/2000)
   std::string balance;         ///< --balance of every run ("" default)
   std::string solver = "exact";  ///< --solver of every run (exact, iterative)

@@ -108,6 +108,11 @@ TEST_CASE("a bad study is refused with the file, the JSON path and the reason") 
   CHECK(with([](json& k) { k["held_out"]["seeds"] = {2}; }) ==
         "s.json: /held_out/seeds/0: seed 2 is also optimised on: held-out seeds must be others");
   CHECK_THAT(with([](json& k) { k["budget"]["gens"] = 3; }), Contains("/budget/gens: unknown field"));
+  CHECK(with([](json& k) { k["reevaluate"] = {{"top", 7}, {"seeds", {9}}}; }) ==
+        "s.json: /reevaluate/top: expected a whole number in [1, 6], got 7");
+  CHECK(with([](json& k) { k["reevaluate"] = {{"top", 2}, {"seeds", {9, 3}}}; }) ==
+        "s.json: /reevaluate/seeds/1: seed 3 is also searched on or held out: re-evaluation seeds must be others");
+  CHECK(with([](json& k) { k["reevaluate"] = {{"top", 2}, {"seeds", {9}}}; }) == "no error");
   CHECK(with([](json& k) { k["family"] = "walk-push"; }) == "s.json: /parameters/0/file: the walk-push family runs no skill");
   CHECK(with([](json& k) { k["trials"] = 2.5; }) == "s.json: /trials: expected a whole number in [1, 100000], got 2.5");
   CHECK(with([](json& k) { k["cmaes"] = {{"sigma0", 0.0}}; }) == "s.json: /cmaes/sigma0: must be in (0, 1], got 0");

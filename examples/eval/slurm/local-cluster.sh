@@ -4,9 +4,9 @@
 #   local-cluster.sh start DIR   # munged, slurmctld, slurmd; waits until the node is idle
 #   local-cluster.sh stop DIR    # stops them (by the PIDs in DIR), leaves DIR
 # then `export SLURM_CONF=DIR/slurm.conf` for sbatch, squeue, sinfo.
-# Everything lives in DIR: its own munge key and socket, state, spool, logs and
-# ports (PORT_BASE, default 16817 and 16818), so it cannot clash with a system
-# munged or slurmd. Needs root and Debian's slurmctld, slurmd, slurm-client, munge.
+# Everything lives in DIR (the munge key and socket in a /tmp directory DIR
+# names): its own key and socket, state, spool, logs and ports (PORT_BASE,
+# default 16817 and 16818), so it cannot clash with a system munged or slurmd. Needs root and Debian's slurmctld, slurmd, slurm-client, munge.
 # No cgroups (containers rarely have them): linuxproc process tracking, no task plugin.
 set -euo pipefail
 
@@ -32,7 +32,7 @@ SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
 CredType=cred/munge
-AuthInfo=socket=$dir/munge/munge.socket
+AuthInfo=socket=$munge_dir/munge.socket
 SlurmctldPort=$port_base
 SlurmdPort=$((port_base + 1))
 StateSaveLocation=$dir/state
@@ -55,12 +55,18 @@ PartitionName=local Nodes=localhost Default=YES MaxTime=INFINITE State=UP
 CONF
 }
 
+# munged refuses a socket unless every directory above it lets all users in,
+# which DIR's parents need not (mktemp -d makes 0700): its files live in a
+# directory of their own under /tmp, named in DIR/munge-dir.
 start_munge() {
-  mkdir -p "$dir/munge"
-  chmod 0711 "$dir" "$dir/munge"  # munged refuses a socket directory others cannot enter
-  [ -f "$dir/munge/munge.key" ] || { head -c 1024 /dev/urandom > "$dir/munge/munge.key"; chmod 0400 "$dir/munge/munge.key"; }
-  munged --key-file="$dir/munge/munge.key" --socket="$dir/munge/munge.socket" \
-    --pid-file="$dir/munge/munged.pid" --log-file="$dir/log/munged.log" --seed-file="$dir/munge/munged.seed"
+  local m
+  m=$(mktemp -d /tmp/soccerbiped-munge.XXXXXX)
+  chmod 0711 "$m"
+  echo "$m" > "$dir/munge-dir"
+  head -c 1024 /dev/urandom > "$m/munge.key"
+  chmod 0400 "$m/munge.key"
+  munged --key-file="$m/munge.key" --socket="$m/munge.socket" \
+    --pid-file="$m/munged.pid" --log-file="$dir/log/munged.log" --seed-file="$m/munged.seed"
 }
 
 wait_idle() {
@@ -88,8 +94,9 @@ case $action in
   start)
     for c in munged slurmctld slurmd sinfo sbatch squeue; do need "$c"; done
     mkdir -p "$dir/state" "$dir/spool" "$dir/log"
-    write_conf
     start_munge
+    munge_dir=$(cat "$dir/munge-dir")
+    write_conf
     slurmctld -f "$conf"
     slurmd -f "$conf" -N localhost
     wait_idle
@@ -98,7 +105,12 @@ case $action in
   stop)
     stop_pid_file "$dir/slurmd.pid"
     stop_pid_file "$dir/slurmctld.pid"
-    stop_pid_file "$dir/munge/munged.pid"
+    if [ -f "$dir/munge-dir" ]; then
+      munge_dir=$(cat "$dir/munge-dir")
+      stop_pid_file "$munge_dir/munged.pid"
+      case $munge_dir in /tmp/soccerbiped-munge.*) rm -rf "$munge_dir" ;; esac
+      rm -f "$dir/munge-dir"
+    fi
     ;;
   *) usage ;;
 esac
