@@ -69,6 +69,7 @@ class Evaluator {
     ranked.resize(std::min<std::size_t>(ranked.size(), static_cast<std::size_t>(study_.reevaluate_top)));
     std::vector<Evaluation> chosen;  // copies: recording appends to done_
     for (const Evaluation* r : ranked) chosen.push_back(*r);
+    if (chosen.empty()) return;  // every candidate was refused: the base stays the result
     int best = -1;
     for (std::size_t k = 0; k < chosen.size(); ++k) {
       Evaluation e;
