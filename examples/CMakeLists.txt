@@ -75,7 +75,7 @@ find_package(Pagmo 2.18 QUIET)
 if(Pagmo_FOUND)
   add_library(soccerbiped_optimize STATIC
     optimize/candidate_runs.cpp optimize/history.cpp optimize/history_plot.cpp optimize/objective.cpp
-    optimize/search.cpp optimize/study.cpp optimize/validation.cpp)
+    optimize/search.cpp optimize/study.cpp optimize/text_file.cpp optimize/validation.cpp)
   target_include_directories(soccerbiped_optimize PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/optimize)
   target_link_libraries(soccerbiped_optimize PUBLIC soccerbiped_eval PRIVATE Pagmo::pagmo fmt::fmt)
   target_compile_options(soccerbiped_optimize PRIVATE -Wall -Wextra)

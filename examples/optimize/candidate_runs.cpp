@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -13,6 +12,7 @@
 #include "ranges.hpp"
 #include "run_overrides.hpp"
 #include "slurm_launcher.hpp"
+#include "text_file.hpp"
 #include "soccerbiped/control/walk_controller_loader.hpp"
 #include "soccerbiped/model/character_loader.hpp"
 #include "soccerbiped/model/data_error.hpp"
@@ -22,12 +22,6 @@ namespace soccerbiped::optimize {
 namespace {
 
 namespace fs = std::filesystem;
-
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path);
-  if (!out) throw DataError("--out", path.string(), "cannot open file for writing");
-  out << text;
-}
 
 std::vector<eval::TrialRecord> run_local(const Study& study, const CandidateFiles& files, std::uint64_t seed,
                                          int trials, int jobs, const BackendRegistry& backends) {
@@ -61,10 +55,10 @@ std::vector<eval::TrialRecord> run_slurm(const Study& study, const CandidateFile
   l.run_args.insert(l.run_args.end(), {"--solver", study.solver});
   if (study.solver_iterations > 0)
     l.run_args.insert(l.run_args.end(), {"--solver-iterations", std::to_string(study.solver_iterations)});
-  write_text(dir / "walk.json", files.walk_json);
+  write_text_file(dir / "walk.json", files.walk_json, "--out");
   l.run_args.insert(l.run_args.end(), {"--walk-controller", (dir / "walk.json").string()});
   if (!files.skill_json.empty()) {
-    write_text(dir / "skill.json", files.skill_json);
+    write_text_file(dir / "skill.json", files.skill_json, "--out");
     l.run_args.insert(l.run_args.end(), {"--skill", (dir / "skill.json").string()});
   }
   l.trials = trials;

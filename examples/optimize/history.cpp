@@ -1,7 +1,6 @@
 #include "history.hpp"
+#include "text_file.hpp"
 
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -40,11 +39,7 @@ Evaluation evaluation_from_json(const Study& study, const json& j, const std::st
 
 // The complete lines of a history: its header must hold exactly this study.
 std::vector<std::string> complete_lines(const std::string& path, const Study& study) {
-  std::ifstream in(path);
-  if (!in) throw DataError(path, "", "cannot open file for reading");
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string all = text.str();
+  const std::string all = read_text_file(path);
   std::vector<std::string> lines;
   std::size_t start = 0;
   for (std::size_t end; (end = all.find('\n', start)) != std::string::npos; start = end + 1)

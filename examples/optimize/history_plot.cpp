@@ -1,12 +1,11 @@
 #include "history_plot.hpp"
+#include "text_file.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 
 #include <fmt/format.h>
 
-#include "soccerbiped/model/data_error.hpp"
 
 namespace soccerbiped::optimize {
 namespace {
@@ -86,9 +85,7 @@ std::string history_svg(const Study& study, const std::vector<Evaluation>& evalu
 }
 
 void write_history_svg(const Study& study, const std::vector<Evaluation>& evaluations, const std::filesystem::path& path) {
-  std::ofstream out(path);
-  if (!out) throw DataError("--out", path.string(), "cannot open file for writing");
-  out << history_svg(study, evaluations);
+  write_text_file(path, history_svg(study, evaluations), "--out");
 }
 
 }  // namespace soccerbiped::optimize

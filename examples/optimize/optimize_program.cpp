@@ -8,13 +8,12 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <thread>
 
 #include <fmt/format.h>
 
 #include "example_cli.hpp"
+#include "text_file.hpp"
 #include "history.hpp"
 #include "history_plot.hpp"
 #include "search.hpp"
@@ -57,14 +56,6 @@ Launcher launcher_of(const LaunchOptions& o) {
   l.sbatch_args = o.sbatch_args;
   if (l.slurm) l.eval_program = sibling_eval_program();
   return l;
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw DataError("--candidate", path, "cannot open file for reading");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 // What the run found: the base (evaluation 0) against the best, per engine and parameter.
@@ -156,8 +147,8 @@ int main(int argc, char** argv) {
       if (study.held_out_seeds.empty())
         throw DataError(study_path, "/held_out", "missing: validate needs held-out seeds");
       const std::filesystem::path dir(candidate_dir);
-      CandidateFiles files{read_text((dir / "best-walk.json").string()), ""};
-      if (!study.skill_text.empty()) files.skill_json = read_text((dir / "best-skill.json").string());
+      CandidateFiles files{read_text_file(dir / "best-walk.json", "--candidate"), ""};
+      if (!study.skill_text.empty()) files.skill_json = read_text_file(dir / "best-skill.json", "--candidate");
       std::printf("%s", validation_table(study, validate(study, files, launcher, backends, candidate_dir + "/validation")).c_str());
       return 0;
     } catch (const std::runtime_error& e) {

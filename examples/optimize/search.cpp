@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <random>
 #include <stdexcept>
@@ -15,18 +14,13 @@
 
 #include "history_plot.hpp"
 #include "progress.hpp"
+#include "text_file.hpp"
 #include "soccerbiped/model/data_error.hpp"
 
 namespace soccerbiped::optimize {
 namespace {
 
 namespace fs = std::filesystem;
-
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path);
-  if (!out) throw DataError("--out", path.string(), "cannot open file for writing");
-  out << text;
-}
 
 // Evaluates candidates in the order CMA-ES asks for them, keeps the history
 // and the best files. A resumed run answers the evaluations its history holds
@@ -134,9 +128,9 @@ class Evaluator {
     const Evaluation& b = done_[best_];
     const CandidateFiles files = candidate_files(study_, b.x);
     const fs::path dir(options_.out_dir);
-    write_text(dir / "best-walk.json", files.walk_json);
-    if (!files.skill_json.empty()) write_text(dir / "best-skill.json", files.skill_json);
-    write_text(dir / "best.json", evaluation_to_json(study_, b).dump(2) + "\n");
+    write_text_file(dir / "best-walk.json", files.walk_json, "--out");
+    if (!files.skill_json.empty()) write_text_file(dir / "best-skill.json", files.skill_json, "--out");
+    write_text_file(dir / "best.json", evaluation_to_json(study_, b).dump(2) + "\n", "--out");
   }
 
   const Study& study_;

@@ -2,14 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include "families.hpp"
+#include "text_file.hpp"
 #include "soccerbiped/control/walk_controller_loader.hpp"
 #include "soccerbiped/model/data_error.hpp"
 #include "soccerbiped/model/json_text.hpp"
@@ -82,14 +81,6 @@ class Reader {
   std::string source_;
 };
 
-std::string read_file(const std::string& path, const std::string& source, const std::string& where) {
-  std::ifstream in(path);
-  if (!in) throw DataError(source, where, fmt::format("{}: cannot open file for reading", path));
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 Statistic parse_statistic(const Reader& r, const std::string& name, const std::string& path) {
   static const std::vector<std::pair<std::string, Statistic>> names = {
       {"success_rate", Statistic::kSuccessRate}, {"fraction_within", Statistic::kFractionWithin},
@@ -146,7 +137,7 @@ std::string base_text(const Reader& r, const Study& s, const std::string& file, 
                       const eval::FamilyDef& family, const std::string& study_dir) {
   if (!file.empty() && file != "builtin") {
     const std::string path = file.front() == '/' ? file : study_dir + file;
-    return read_file(path, s.source, "/files/" + role);
+    return read_text_file(path, s.source + ": /files/" + role);
   }
   if (role == "walk") return s.balance == "capture-point" ? capture_point_walk_controller_json() : default_walk_controller_json();
   if (family.skill == "kick") return default_kick_controller_json();
@@ -288,11 +279,7 @@ Study parse_study(const std::string& text, const std::string& source, const std:
 }
 
 Study load_study(const std::string& path, const std::vector<std::string>& known_engines) {
-  std::ifstream in(path);
-  if (!in) throw DataError(path, "", "cannot open file for reading");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_study(text.str(), path, known_engines);
+  return parse_study(read_text_file(path), path, known_engines);
 }
 
 CandidateFiles candidate_files(const Study& study, const std::vector<double>& x) {

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 #include <fmt/format.h>
 
 #include "objective.hpp"
+#include "text_file.hpp"
 #include "soccerbiped/model/data_error.hpp"
 #include "soccerbiped_programs/statistics.hpp"
 
@@ -32,9 +32,9 @@ std::string cell(const Estimate& e) {
 // The held-out trials stay beside the verdict, for `soccerbiped-eval merge` and other statistics.
 void write_records(const std::vector<eval::TrialRecord>& records, const std::string& path) {
   std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-  std::ofstream out(path);
-  if (!out) throw DataError("--candidate", path, "cannot open file for writing");
-  for (const eval::TrialRecord& r : records) out << eval::to_json_line(r) << "\n";
+  std::string lines;
+  for (const eval::TrialRecord& r : records) lines += eval::to_json_line(r) + "\n";
+  write_text_file(path, lines, "--candidate");
 }
 
 }  // namespace

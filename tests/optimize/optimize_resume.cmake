@@ -2,6 +2,7 @@
 # resumes to the history of an uninterrupted run: no finished evaluation is
 # lost or run again, and the search (seeded) asks for the same candidates.
 # Inputs: PROGRAM, STUDY, WORK_DIR.
+include(${CMAKE_CURRENT_LIST_DIR}/../eval/eval_common.cmake)  # eval_untimed
 file(REMOVE_RECURSE ${WORK_DIR})
 function(optimize out)
   execute_process(COMMAND ${PROGRAM} run ${STUDY} --out ${out} --jobs 2 ${ARGN}
@@ -9,11 +10,6 @@ function(optimize out)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "soccerbiped-optimize exited with ${rc}:\n${err}")
   endif()
-endfunction()
-function(untimed path out_var)
-  file(READ ${path} text)
-  string(REGEX REPLACE "\"wall_time\":[-+0-9.eE]+,?" "" text "${text}")
-  set(${out_var} "${text}" PARENT_SCOPE)
 endfunction()
 
 optimize(${WORK_DIR}/whole)
@@ -29,8 +25,8 @@ string(SUBSTRING "${cut}" 0 40 cut)
 string(REPLACE ";" "\n" kept "${kept}")
 file(WRITE ${WORK_DIR}/cut/history.jsonl "${kept}\n${cut}")
 optimize(${WORK_DIR}/cut --resume)
-untimed(${WORK_DIR}/whole/history.jsonl whole)
-untimed(${WORK_DIR}/cut/history.jsonl resumed)
+eval_untimed(${WORK_DIR}/whole/history.jsonl whole)
+eval_untimed(${WORK_DIR}/cut/history.jsonl resumed)
 if(NOT whole STREQUAL resumed)
   message(FATAL_ERROR "the resumed history differs from the uninterrupted one")
 endif()
