@@ -24,6 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::vector<eval::TrialRecord> run_local(const Study& study, const CandidateFiles& files, std::uint64_t seed,
+                                         const StepSettings& step,
                                          int trials, int jobs, const BackendRegistry& backends) {
   eval::BatchPlan plan;
   plan.family = &eval::find_family(study.family);
@@ -33,9 +34,9 @@ std::vector<eval::TrialRecord> run_local(const Study& study, const CandidateFile
   plan.base_seed = seed;
   plan.jobs = jobs;
   plan.overrides.balance = study.balance;
-  plan.overrides.dt = study.dt;
-  plan.overrides.solver = study.solver;
-  plan.overrides.solver_iterations = study.solver_iterations;
+  plan.overrides.dt = step.dt;
+  plan.overrides.solver = step.solver;
+  plan.overrides.solver_iterations = step.solver_iterations;
   plan.overrides.walk_json = files.walk_json;
   plan.overrides.walk_path = "candidate walk file";
   if (!files.skill_json.empty()) plan.overrides.skill = parse_soccer_controller(files.skill_json, "candidate skill file");
@@ -43,6 +44,7 @@ std::vector<eval::TrialRecord> run_local(const Study& study, const CandidateFile
 }
 
 std::vector<eval::TrialRecord> run_slurm(const Study& study, const CandidateFiles& files, std::uint64_t seed,
+                                         const StepSettings& step,
                                          int trials, const Launcher& launcher, const BackendRegistry& backends,
                                          const fs::path& dir) {
   fs::create_directories(dir);
@@ -51,10 +53,10 @@ std::vector<eval::TrialRecord> run_slurm(const Study& study, const CandidateFile
   l.run_args = {"run", "--family", study.family, "--trials", std::to_string(trials), "--backend",
                 fmt::format("{}", fmt::join(study.engines, ",")), "--seed", std::to_string(seed)};
   if (!study.balance.empty()) l.run_args.insert(l.run_args.end(), {"--balance", study.balance});
-  if (study.dt) l.run_args.insert(l.run_args.end(), {"--dt", fmt::format("{}", *study.dt)});
-  l.run_args.insert(l.run_args.end(), {"--solver", study.solver});
-  if (study.solver_iterations > 0)
-    l.run_args.insert(l.run_args.end(), {"--solver-iterations", std::to_string(study.solver_iterations)});
+  if (step.dt) l.run_args.insert(l.run_args.end(), {"--dt", fmt::format("{}", *step.dt)});
+  l.run_args.insert(l.run_args.end(), {"--solver", step.solver});
+  if (step.solver_iterations > 0)
+    l.run_args.insert(l.run_args.end(), {"--solver-iterations", std::to_string(step.solver_iterations)});
   write_text_file(dir / "walk.json", files.walk_json, "--out");
   l.run_args.insert(l.run_args.end(), {"--walk-controller", (dir / "walk.json").string()});
   if (!files.skill_json.empty()) {
@@ -83,14 +85,14 @@ void check_candidate(const Study& study, const CandidateFiles& files) {
 
 std::vector<eval::TrialRecord> run_candidate(const Study& study, const CandidateFiles& files,
                                              const std::vector<std::uint64_t>& seeds, int trials,
-                                             const Launcher& launcher, const BackendRegistry& backends,
-                                             const std::string& files_dir) {
+                                             const StepSettings& step, const Launcher& launcher,
+                                             const BackendRegistry& backends, const std::string& files_dir) {
   check_candidate(study, files);
   std::vector<eval::TrialRecord> records;
   for (std::uint64_t seed : seeds) {
     std::vector<eval::TrialRecord> part = launcher.slurm
-                                              ? run_slurm(study, files, seed, trials, launcher, backends, files_dir)
-                                              : run_local(study, files, seed, trials, launcher.jobs, backends);
+                                              ? run_slurm(study, files, seed, step, trials, launcher, backends, files_dir)
+                                              : run_local(study, files, seed, step, trials, launcher.jobs, backends);
     records.insert(records.end(), std::make_move_iterator(part.begin()), std::make_move_iterator(part.end()));
   }
   return records;

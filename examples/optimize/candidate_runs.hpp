@@ -22,11 +22,12 @@ struct Launcher {
   std::string eval_program;            ///< slurm: the soccerbiped-eval the tasks run
 };
 
+/// The runs take `step` (the study's search step, or its held-out one).
 /// `files_dir` receives the candidate's files (walk.json, skill.json) when
 /// they are needed on disk (Slurm), and the Slurm work directories.
 std::vector<eval::TrialRecord> run_candidate(const Study& study, const CandidateFiles& files,
                                              const std::vector<std::uint64_t>& seeds, int trials,
-                                             const Launcher& launcher, const BackendRegistry& backends,
+                                             const StepSettings& step, const Launcher& launcher, const BackendRegistry& backends,
                                              const std::string& files_dir);
 
 /// soccerbiped-eval beside this program's executable (where both are built

@@ -112,7 +112,7 @@ class Evaluator {
       const fs::path dir = fs::path(options_.out_dir) / "runs" / fmt::format("evaluation-{}", e->index);
       e->score = score_records(study_.objective, study_.engines,
                                run_candidate(study_, files, e->reevaluates < 0 ? study_.seeds : study_.reevaluation_seeds,
-                                             study_.trials, options_.launcher, backends_, dir.string()));
+                                             study_.trials, study_.step, options_.launcher, backends_, dir.string()));
       if (options_.launcher.slurm) fs::remove_all(dir);
     } catch (const DataError& error) {
       // A candidate inside the bounds whose file the loaders refuse (a window

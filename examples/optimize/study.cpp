@@ -187,8 +187,24 @@ std::vector<std::string> parse_engines(const Reader& r, const json& engines, con
 }
 
 // Held-out seeds judge the result: none of them may be a seed searched on.
+// dt, solver and solver_iterations of the object at `at`; each defaults to the shipped setting.
+StepSettings parse_step(const Reader& r, const json& j, const std::string& at) {
+  StepSettings step;
+  if (j.contains("dt")) {
+    const double dt = r.number(j, at, "dt");
+    if (!(dt >= 1e-5 && dt <= 0.01)) r.fail(at + "/dt", fmt::format("must be in [1e-05, 0.01] s, got {}", dt));
+    step.dt = dt;
+  }
+  step.solver = r.text(j, at, "solver", "exact");
+  if (step.solver != "exact" && step.solver != "iterative")
+    r.fail(at + "/solver", fmt::format("expected exact or iterative, got '{}'", step.solver));
+  step.solver_iterations = r.whole(j, at, "solver_iterations", 1, 10000, 0);
+  return step;
+}
+
 void parse_held_out(const Reader& r, const json& h, Study* s) {
-  r.allow_only(h, "/held_out", {"seeds", "trials"});
+  r.allow_only(h, "/held_out", {"seeds", "trials", "dt", "solver", "solver_iterations"});
+  s->held_out_step = parse_step(r, h, "/held_out");
   s->held_out_seeds = r.seeds(h, "/held_out", "seeds", true);
   s->held_out_trials = r.whole(h, "/held_out", "trials", 1, 100000);
   for (std::size_t i = 0; i < s->held_out_seeds.size(); ++i)
@@ -245,19 +261,10 @@ Study parse_study(const std::string& text, const std::string& source, const std:
   s.trials = r.whole(j, "", "trials", 1, 100000);
   s.seeds = r.seeds(j, "", "seeds", true);
   if (j.contains("held_out")) parse_held_out(r, j["held_out"], &s);
-  if (j.contains("dt")) {
-    const double dt = r.number(j, "", "dt");
-    if (!(dt >= 1e-5 && dt <= 0.01)) r.fail("/dt", fmt::format("must be in [1e-05, 0.01] s, got {}", dt));
-    s.dt = dt;
-  }
+  s.step = parse_step(r, j, "");
   s.balance = r.text(j, "", "balance", "");
   if (!s.balance.empty() && s.balance != "simbicon" && s.balance != "capture-point")
     r.fail("/balance", fmt::format("expected simbicon or capture-point, got '{}'", s.balance));
-
-  s.solver = r.text(j, "", "solver", "exact");
-  if (s.solver != "exact" && s.solver != "iterative")
-    r.fail("/solver", fmt::format("expected exact or iterative, got '{}'", s.solver));
-  s.solver_iterations = r.whole(j, "", "solver_iterations", 1, 10000, 0);
 
   const std::string dir = source.find('/') == std::string::npos ? "" : source.substr(0, source.rfind('/') + 1);
   const json files = j.contains("files") ? j["files"] : json::object();

@@ -48,6 +48,13 @@ struct Objective {
   bool worst_engine = false;
 };
 
+/// The physics step and contact solver of a study's runs.
+struct StepSettings {
+  std::optional<double> dt;      ///< [s] (default: the eval's 1/2000)
+  std::string solver = "exact";  ///< --solver: exact, iterative
+  int solver_iterations = 0;     ///< --solver-iterations (0: the default)
+};
+
 struct Study {
   std::string source;          ///< the file it was read from (errors name it)
   std::string name;
@@ -62,10 +69,12 @@ struct Study {
   /// evaluations is partly luck (the winner's curse), and fresh seeds take it out.
   int reevaluate_top = 0;
   std::vector<std::uint64_t> reevaluation_seeds;
-  std::optional<double> dt;    ///< the runs' step [s] (default: the eval's 1/2000)
+  /// The step of the search and re-evaluation runs (a search may run cheaper than what ships).
+  StepSettings step;
+  /// The step of the held-out runs: the shipped one unless held_out names its
+  /// own, so that a verdict is about what would ship.
+  StepSettings held_out_step;
   std::string balance;         ///< --balance of every run ("" default)
-  std::string solver = "exact";  ///< --solver of every run (exact, iterative)
-  int solver_iterations = 0;   ///< --solver-iterations (0: the default)
   std::string walk_base, skill_base;  ///< base files (empty: the built-in ones)
   std::string walk_text, skill_text;  ///< their text
   std::vector<Parameter> parameters;

@@ -68,9 +68,11 @@ std::map<std::string, EngineVerdict> validate(const Study& study, const Candidat
                                               const std::string& work_dir) {
   const CandidateFiles base{study.walk_text, study.skill_text};
   const std::vector<eval::TrialRecord> base_records =
-      run_candidate(study, base, study.held_out_seeds, study.held_out_trials, launcher, backends, work_dir + "/base");
+      run_candidate(study, base, study.held_out_seeds, study.held_out_trials, study.held_out_step, launcher,
+                    backends, work_dir + "/base");
   const std::vector<eval::TrialRecord> candidate_records = run_candidate(
-      study, candidate, study.held_out_seeds, study.held_out_trials, launcher, backends, work_dir + "/candidate");
+      study, candidate, study.held_out_seeds, study.held_out_trials, study.held_out_step, launcher, backends,
+      work_dir + "/candidate");
   write_records(base_records, work_dir + "/base.jsonl");
   write_records(candidate_records, work_dir + "/candidate.jsonl");
   std::map<std::string, EngineVerdict> out;

@@ -77,6 +77,32 @@ TEST_CASE("a study reads its parameters' base values from the base files") {
   CHECK(s.sigma0 == 0.2);
 }
 
+TEST_CASE("the search may run at a cheaper step; the held-out runs take the shipped one unless told") {
+  json j = valid_study();
+  j["dt"] = 0.001;
+  j["solver"] = "iterative";
+  j["solver_iterations"] = 20;
+  const Study cheap = parse(j);
+  CHECK(cheap.step.dt == 0.001);
+  CHECK(cheap.step.solver == "iterative");
+  CHECK(cheap.step.solver_iterations == 20);
+  CHECK_FALSE(cheap.held_out_step.dt.has_value());
+  CHECK(cheap.held_out_step.solver == "exact");
+  CHECK(cheap.held_out_step.solver_iterations == 0);
+
+  j["held_out"]["dt"] = 0.00025;
+  j["held_out"]["solver"] = "exact";
+  const Study fine = parse(j);
+  CHECK(fine.held_out_step.dt == 0.00025);
+  CHECK(fine.step.dt == 0.001);
+
+  j["held_out"]["dt"] = 0.5;
+  CHECK(error_of(j) == "s.json: /held_out/dt: must be in [1e-05, 0.01] s, got 0.5");
+  j["held_out"]["dt"] = 0.0005;
+  j["held_out"]["solver"] = "quick";
+  CHECK(error_of(j) == "s.json: /held_out/solver: expected exact or iterative, got 'quick'");
+}
+
 TEST_CASE("a bad study is refused with the file, the JSON path and the reason") {
   json j = valid_study();
   j["parameters"].erase(2);
