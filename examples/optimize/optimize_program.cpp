@@ -60,21 +60,25 @@ Launcher launcher_of(const LaunchOptions& o) {
 
 // What the run found: the base (evaluation 0) against the best, per engine and parameter.
 std::string summary(const Study& study, const SearchResult& r) {
-  const Evaluation& base = r.evaluations.front();
   const Evaluation& best = r.evaluations[r.best];
+  // With a re-evaluation stage both rows are its scores, on the same fresh seeds.
+  const Evaluation* base = &r.evaluations.front();
+  for (const Evaluation& e : r.evaluations)
+    if (e.reevaluates == 0) base = &e;
   std::string md = fmt::format("### {}: {} evaluations, the best is evaluation {} (generation {})\n\n", study.name,
                                r.evaluations.size(), best.index, best.generation);
   if (best.reevaluates >= 0)
-    md = fmt::format("### {}: {} evaluations; of the {} best, re-evaluated on fresh seeds, the best is search "
-                     "evaluation {} (its scores below are on the re-evaluation seeds)\n\n",
-                     study.name, r.evaluations.size(), study.reevaluate_top, best.reevaluates);
+    md = fmt::format("### {}: {} evaluations; of the {} best and the base, re-evaluated on fresh seeds, the best is "
+                     "search evaluation {}{} (both rows below are on the re-evaluation seeds)\n\n",
+                     study.name, r.evaluations.size(), study.reevaluate_top, best.reevaluates,
+                     best.reevaluates == 0 ? ", the base: the search found nothing better" : "");
   std::string heading = "| | objective (minimised) |", rule = "|---|---|";
   for (const std::string& engine : study.engines) {
     heading += fmt::format(" {} statistic | {} falls |", engine, engine);
     rule += "---|---|";
   }
   md += heading + "\n" + rule + "\n";
-  for (const auto& [label, e] : {std::pair<const char*, const Evaluation*>{"base", &base}, {"best", &best}}) {
+  for (const auto& [label, e] : {std::pair<const char*, const Evaluation*>{"base", base}, {"best", &best}}) {
     md += fmt::format("| {} | {:.4g} |", label, e->score.objective);
     for (const std::string& engine : study.engines) {
       const auto it = e->score.engines.find(engine);
@@ -87,7 +91,7 @@ std::string summary(const Study& study, const SearchResult& r) {
   md += "\n| parameter | base | best | bounds |\n|---|---|---|---|\n";
   for (std::size_t i = 0; i < study.parameters.size(); ++i) {
     const Parameter& p = study.parameters[i];
-    md += fmt::format("| {} | {:.6g} | {:.6g} | [{:.6g}, {:.6g}] |\n", p.name, base.x[i], best.x[i], p.lower, p.upper);
+    md += fmt::format("| {} | {:.6g} | {:.6g} | [{:.6g}, {:.6g}] |\n", p.name, base->x[i], best.x[i], p.lower, p.upper);
   }
   return md;
 }

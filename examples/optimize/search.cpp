@@ -32,7 +32,8 @@ class Evaluator {
         options_(options),
         backends_(backends),
         history_((fs::path(options.out_dir) / "history.jsonl").string(), study, options.resume),
-        bar_(study.name, (study.generations + 1) * study.population + study.reevaluate_top, stderr, "evaluations") {}
+        bar_(study.name, (study.generations + 1) * study.population + study.reevaluate_top + (study.reevaluate_top > 0),
+             stderr, "evaluations") {}
 
   double evaluate(const std::vector<double>& unit) {
     Evaluation e;
@@ -50,8 +51,10 @@ class Evaluator {
     return e.score.objective;
   }
 
-  // After the search: the best distinct candidates again, on fresh seeds; the
-  // best there becomes the result.
+  // After the search: the best distinct candidates again, on fresh seeds, and
+  // the base with them (when it is not one of them) so that the result is
+  // judged against it on equal terms; the best there becomes the result, which
+  // may be the base.
   void reevaluate_top() {
     if (study_.reevaluate_top == 0) return;
     std::vector<const Evaluation*> ranked;
@@ -64,6 +67,9 @@ class Evaluator {
     std::vector<Evaluation> chosen;  // copies: recording appends to done_
     for (const Evaluation* r : ranked) chosen.push_back(*r);
     if (chosen.empty()) return;  // every candidate was refused: the base stays the result
+    const Evaluation& base = done_.front();
+    if (std::none_of(chosen.begin(), chosen.end(), [&](const Evaluation& c) { return c.x == base.x; }))
+      chosen.push_back(base);
     int best = -1;
     for (std::size_t k = 0; k < chosen.size(); ++k) {
       Evaluation e;
