@@ -127,6 +127,15 @@ void RangesFile::allow_only_families(const std::vector<std::string>& families) c
   }
 }
 
+RangesFile RangesFile::with_overrides(const std::string& family, const nlohmann::json& values,
+                                      const std::string& source) const {
+  if (!values.is_object()) throw DataError(source, "", "expected an object of " + family + " ranges");
+  section(family);  // the family must have a section to override
+  auto doc = std::make_shared<nlohmann::json>(*document_);
+  for (auto it = values.begin(); it != values.end(); ++it) (*doc)[family][it.key()] = it.value();
+  return RangesFile(std::move(doc), source);
+}
+
 RangesSection RangesFile::section(const std::string& family) const {
   const nlohmann::json::json_pointer pointer("/" + family);
   if (!document_->contains(pointer)) throw DataError(source_, "/" + family, "missing (no ranges for this family)");

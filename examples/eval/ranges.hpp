@@ -66,6 +66,12 @@ class RangesFile {
   void allow_only_families(const std::vector<std::string>& families) const;
   /// The section of `family`; throws DataError if the file has none.
   RangesSection section(const std::string& family) const;
+  /// This file with keys of `family`'s section replaced or added from
+  /// `values` (an object); `source` names the result in errors. The family's
+  /// configure checks the keys and their values.
+  RangesFile with_overrides(const std::string& family, const nlohmann::json& values, const std::string& source) const;
+  /// The whole file as JSON text (for another process's --ranges).
+  std::string text() const { return document_->dump(2) + "\n"; }
   const std::string& source() const { return source_; }
 
  private:

@@ -28,7 +28,7 @@ std::vector<eval::TrialRecord> run_local(const Study& study, const CandidateFile
                                          int trials, int jobs, const BackendRegistry& backends) {
   eval::BatchPlan plan;
   plan.family = &eval::find_family(study.family);
-  plan.trial = plan.family->configure(eval::RangesFile::builtin().section(study.family), eval::RunSettings{});
+  plan.trial = plan.family->configure(study.ranges.section(study.family), eval::RunSettings{});
   plan.backends = study.engines;
   plan.trials = trials;
   plan.base_seed = seed;
@@ -57,6 +57,8 @@ std::vector<eval::TrialRecord> run_slurm(const Study& study, const CandidateFile
   l.run_args.insert(l.run_args.end(), {"--solver", step.solver});
   if (step.solver_iterations > 0)
     l.run_args.insert(l.run_args.end(), {"--solver-iterations", std::to_string(step.solver_iterations)});
+  write_text_file(dir / "ranges.json", study.ranges.text(), "--out");
+  l.run_args.insert(l.run_args.end(), {"--ranges", (dir / "ranges.json").string()});
   write_text_file(dir / "walk.json", files.walk_json, "--out");
   l.run_args.insert(l.run_args.end(), {"--walk-controller", (dir / "walk.json").string()});
   if (!files.skill_json.empty()) {

@@ -249,7 +249,7 @@ Study parse_study(const std::string& text, const std::string& source, const std:
   s.document = parse_json_text(text, source);
   const json& j = s.document;
   r.allow_only(j, "", {"schema", "name", "description", "family", "engines", "trials", "seeds", "held_out",
-                       "dt", "balance", "solver", "solver_iterations", "files", "reevaluate", "parameters", "objective", "budget", "cmaes"});
+                       "dt", "balance", "solver", "solver_iterations", "ranges", "files", "reevaluate", "parameters", "objective", "budget", "cmaes"});
   if (r.text(j, "", "schema") != "soccerbiped.study/1") r.fail("/schema", "expected \"soccerbiped.study/1\"");
   s.name = r.text(j, "", "name");
   s.family = r.text(j, "", "family");
@@ -262,6 +262,10 @@ Study parse_study(const std::string& text, const std::string& source, const std:
   s.seeds = r.seeds(j, "", "seeds", true);
   if (j.contains("held_out")) parse_held_out(r, j["held_out"], &s);
   s.step = parse_step(r, j, "");
+  if (j.contains("ranges")) {
+    s.ranges = eval::RangesFile::builtin().with_overrides(s.family, j["ranges"], source + ": /ranges");
+    family->configure(s.ranges.section(s.family), eval::RunSettings{});  // its checks, now rather than at the first run
+  }
   s.balance = r.text(j, "", "balance", "");
   if (!s.balance.empty() && s.balance != "simbicon" && s.balance != "capture-point")
     r.fail("/balance", fmt::format("expected simbicon or capture-point, got '{}'", s.balance));

@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ranges.hpp"
+
 namespace soccerbiped::optimize {
 
 /// The file a parameter lives in: the walk controller of every run, or the
@@ -75,6 +77,10 @@ struct Study {
   /// own, so that a verdict is about what would ship.
   StepSettings held_out_step;
   std::string balance;         ///< --balance of every run ("" default)
+  /// The family's randomisation ranges with the study's "ranges" object over
+  /// them (a push study may keep to the forces near the walk's limit); the
+  /// built-in ranges when it has none. Every run of the study takes them.
+  eval::RangesFile ranges = eval::RangesFile::builtin();
   std::string walk_base, skill_base;  ///< base files (empty: the built-in ones)
   std::string walk_text, skill_text;  ///< their text
   std::vector<Parameter> parameters;

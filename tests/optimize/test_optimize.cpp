@@ -103,6 +103,26 @@ TEST_CASE("the search may run at a cheaper step; the held-out runs take the ship
   CHECK(error_of(j) == "s.json: /held_out/solver: expected exact or iterative, got 'quick'");
 }
 
+TEST_CASE("a study's ranges replace some of its family's and are checked when it is read") {
+  json j = valid_study();
+  j["family"] = "walk-push";
+  j["parameters"] = json::parse(R"([{"file": "walk", "pointer": "/gains/default/kp", "lower": 100, "upper": 500}])");
+  j["objective"] = json::parse(R"({"statistic": "success_rate", "goal": "maximize"})");
+  CHECK(parse(j).ranges.section("walk-push").range("force", 0, 1e4).lower == 100.0);  // the built-in ranges
+  j["ranges"] = {{"force", {300.0, 600.0}}};
+  const Study s = parse(j);
+  CHECK(s.ranges.section("walk-push").range("force", 0, 1e4).lower == 300.0);
+  CHECK(s.ranges.section("walk-push").range("direction_deg", -360, 360).lower == -180.0);  // the rest kept
+  CHECK_THAT(s.ranges.text(), Contains("300"));
+
+  j["ranges"] = {{"force", {600.0, 300.0}}};
+  CHECK_THAT(error_of(j), Contains("s.json: /ranges: /walk-push/force"));
+  j["ranges"] = {{"forse", {300.0, 600.0}}};
+  CHECK_THAT(error_of(j), Contains("/walk-push/forse"));
+  j["ranges"] = 3;
+  CHECK(error_of(j) == "s.json: /ranges: expected an object of walk-push ranges");
+}
+
 TEST_CASE("a bad study is refused with the file, the JSON path and the reason") {
   json j = valid_study();
   j["parameters"].erase(2);
