@@ -12,7 +12,9 @@
 #   bash examples/optimize/validate-walk.sh CANDIDATE.json OUT.md [BUILD_DIR]
 #
 # Knobs (environment): BASE (the shipped walk.json), ENGINES (ode,bullet),
-# SEED (302), JOBS (2). The records stay beside OUT.md in OUT.md.d/.
+# SEED (302), JOBS (2), BASE_FROM (the OUT.md.d of an earlier run with the same
+# base, engines, seed and build: its base records are taken instead of rerun).
+# The records stay beside OUT.md in OUT.md.d/.
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
@@ -35,7 +37,12 @@ mkdir -p "$work"
 # The held-out directions: the built-in ranges with the first direction turned by 22.5°.
 jq '."push-bisect".first_direction_deg = 22.5' "$root/examples/eval/ranges.json" > "$work/ranges-offset.json"
 
-for who in base candidate; do
+runs=(base candidate)
+if [ -n "${BASE_FROM:-}" ]; then
+  cp "$BASE_FROM"/base-* "$work"/
+  runs=(candidate)
+fi
+for who in "${runs[@]}"; do
   file=$base; [ $who = candidate ] && file=$candidate
   "$evaluate" run --family push-bisect --trials 8 --backend "$engines" --seed "$seed" --jobs "$jobs" \
     --walk-controller "$file" --out "$work/$who-bisect.jsonl" >/dev/null
