@@ -24,8 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 
 std::vector<eval::TrialRecord> run_local(const Study& study, const CandidateFiles& files, std::uint64_t seed,
-                                         const StepSettings& step,
-                                         int trials, int jobs, const BackendRegistry& backends) {
+                                         const StepSettings& step, int trials, int jobs,
+                                         const BackendRegistry& backends) {
   eval::BatchPlan plan;
   plan.family = &eval::find_family(study.family);
   plan.trial = plan.family->configure(study.ranges.section(study.family), eval::RunSettings{});
@@ -44,9 +44,8 @@ std::vector<eval::TrialRecord> run_local(const Study& study, const CandidateFile
 }
 
 std::vector<eval::TrialRecord> run_slurm(const Study& study, const CandidateFiles& files, std::uint64_t seed,
-                                         const StepSettings& step,
-                                         int trials, const Launcher& launcher, const BackendRegistry& backends,
-                                         const fs::path& dir) {
+                                         const StepSettings& step, int trials, const Launcher& launcher,
+                                         const BackendRegistry& backends, const fs::path& dir) {
   fs::create_directories(dir);
   eval::SlurmLaunch l;
   l.program = launcher.eval_program;

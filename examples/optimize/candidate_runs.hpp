@@ -27,8 +27,8 @@ struct Launcher {
 /// they are needed on disk (Slurm), and the Slurm work directories.
 std::vector<eval::TrialRecord> run_candidate(const Study& study, const CandidateFiles& files,
                                              const std::vector<std::uint64_t>& seeds, int trials,
-                                             const StepSettings& step, const Launcher& launcher, const BackendRegistry& backends,
-                                             const std::string& files_dir);
+                                             const StepSettings& step, const Launcher& launcher,
+                                             const BackendRegistry& backends, const std::string& files_dir);
 
 /// soccerbiped-eval beside this program's executable (where both are built
 /// and installed); throws DataError when it is not there.

@@ -1,11 +1,10 @@
 #include "history.hpp"
-#include "text_file.hpp"
-
 
 #include <fmt/format.h>
 
 #include "soccerbiped/model/data_error.hpp"
 #include "soccerbiped/model/json_text.hpp"
+#include "text_file.hpp"
 
 namespace soccerbiped::optimize {
 namespace {

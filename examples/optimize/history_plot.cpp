@@ -1,11 +1,11 @@
 #include "history_plot.hpp"
-#include "text_file.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
 
+#include "text_file.hpp"
 
 namespace soccerbiped::optimize {
 namespace {

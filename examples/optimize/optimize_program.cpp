@@ -13,12 +13,12 @@
 #include <fmt/format.h>
 
 #include "example_cli.hpp"
-#include "text_file.hpp"
 #include "history.hpp"
 #include "history_plot.hpp"
 #include "search.hpp"
 #include "soccerbiped/model/data_error.hpp"
 #include "soccerbiped/programs/programs.hpp"
+#include "text_file.hpp"
 #include "validation.hpp"
 
 using namespace soccerbiped;

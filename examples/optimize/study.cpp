@@ -186,7 +186,6 @@ std::vector<std::string> parse_engines(const Reader& r, const json& engines, con
   return out;
 }
 
-// Held-out seeds judge the result: none of them may be a seed searched on.
 // dt, solver and solver_iterations of the object at `at`; each defaults to the shipped setting.
 StepSettings parse_step(const Reader& r, const json& j, const std::string& at) {
   StepSettings step;
@@ -202,6 +201,7 @@ StepSettings parse_step(const Reader& r, const json& j, const std::string& at) {
   return step;
 }
 
+// Held-out seeds judge the result: none of them may be a seed searched on.
 void parse_held_out(const Reader& r, const json& h, Study* s) {
   r.allow_only(h, "/held_out", {"seeds", "trials", "dt", "solver", "solver_iterations"});
   s->held_out_step = parse_step(r, h, "/held_out");
@@ -248,8 +248,9 @@ Study parse_study(const std::string& text, const std::string& source, const std:
   s.source = source;
   s.document = parse_json_text(text, source);
   const json& j = s.document;
-  r.allow_only(j, "", {"schema", "name", "description", "family", "engines", "trials", "seeds", "held_out",
-                       "dt", "balance", "solver", "solver_iterations", "ranges", "files", "reevaluate", "parameters", "objective", "budget", "cmaes"});
+  r.allow_only(j, "", {"schema", "name", "description", "family", "engines", "trials", "seeds", "held_out", "dt",
+                       "balance", "solver", "solver_iterations", "ranges", "files", "reevaluate", "parameters",
+                       "objective", "budget", "cmaes"});
   if (r.text(j, "", "schema") != "soccerbiped.study/1") r.fail("/schema", "expected \"soccerbiped.study/1\"");
   s.name = r.text(j, "", "name");
   s.family = r.text(j, "", "family");
