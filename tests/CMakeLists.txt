@@ -288,7 +288,7 @@ if(TARGET soccerbiped-optimize)
     -DSTATUS=2 "-DPATTERN=--launcher: slurm: sbatch not found on PATH" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.cmake)
   set_tests_properties("cli: optimize: slurm without sbatch" "cli: eval: slurm without sbatch" PROPERTIES LABELS cli)
   file(GLOB _studies ${PROJECT_SOURCE_DIR}/examples/optimize/studies/*.json)
-  list(FILTER _studies EXCLUDE REGEX "-walk\\.json$")  # a stage's result that the next stage starts from
+  list(FILTER _studies EXCLUDE REGEX "-(walk|skill)\\.json$")  # a study's result, kept beside it (a next stage may start from it)
   foreach(_study IN LISTS _studies)
     get_filename_component(_name ${_study} NAME)
     sb_cli_test("optimize: the shipped study ${_name} reads" ${_o} 0 "" check ${_study})
