@@ -77,6 +77,8 @@ catch_discover_tests(soccerbiped_contract_tests TEST_PREFIX "contract: " PROPERT
 add_executable(soccerbiped_scenario_tests scenario/test_walk_scenarios.cpp scenario/test_footstep_walk_scenarios.cpp
                scenario/test_soccer_scenarios.cpp scenario/test_penalty_contact_scenarios.cpp)
 target_link_libraries(soccerbiped_scenario_tests PRIVATE soccerbiped_test_main soccerbiped_test_support)
+target_compile_definitions(soccerbiped_scenario_tests PRIVATE
+  SOCCERBIPED_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/libsoccerbiped/data")
 catch_discover_tests(soccerbiped_scenario_tests TEST_PREFIX "scenario: " PROPERTIES LABELS scenario)
 
 # ---- configure: an engine asked for but missing is an error naming its package

@@ -218,6 +218,31 @@ TEST_CASE("pushes of 300 N forward, backward, left and right: no fall within 5 s
   for (const double deg : {0.0, 180.0, 90.0, -90.0}) check_push_survival(backend, 300.0, deg * M_PI / 180.0);
 }
 
+// The walk of the push studies' fourth stage, shipped as data
+// (libsoccerbiped/docs/optimisation.md): at 380 N, above the default walk's
+// weakest push on either engine (356 N forward on ODE, 319 N to the sides on
+// Bullet), it keeps its feet forward and to both sides at every phase, and
+// the default walk does not.
+TEST_CASE("the push-optimised walk keeps its feet at 380 N forward and sideways; the default walk does not", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  const WalkControllerDef optimised =
+      load_walk_controller_file(SOCCERBIPED_SOURCE_DATA_DIR "/controllers/walk_push.json", default_character());
+  const double stride = 0.906;  // two steps of the default walk [s]
+  const double force = 380.0;   // [N]
+  int default_falls = 0;
+  for (const double deg : {0.0, 90.0, -90.0})
+    for (int k = 0; k < 4; ++k) {
+      const double start = 10.0 + k * stride / 4.0, angle = deg * M_PI / 180.0;
+      INFO("backend " << backend << ", " << force << " N at " << deg << " deg, phase " << k << "/4");
+      Scenario s = walk(backend, start + 5.0);
+      s.pushes = {{start, 0.2, force * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0)}};
+      default_falls += run_scenario(s, backends()).fell ? 1 : 0;
+      s.controller = optimised;
+      CHECK_FALSE(run_scenario(s, backends()).fell);
+    }
+  CHECK(default_falls > 0);
+}
+
 TEST_CASE("a push that blows the engine up is an error naming the body and time, not a fall", "[scenario]") {
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);
