@@ -40,6 +40,7 @@ add_library(soccerbiped_eval STATIC
   eval/trial_record.cpp
   eval/trial_seed.cpp
   eval/walk_push.cpp
+  eval/walk_speed.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_eval_ranges.cpp)
 target_include_directories(soccerbiped_eval PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/eval>)
 target_link_libraries(soccerbiped_eval PUBLIC SoccerBiped::core soccerbiped_program_support nlohmann_json::nlohmann_json Threads::Threads

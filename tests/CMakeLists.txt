@@ -31,7 +31,7 @@ target_link_libraries(soccerbiped_unit_tests PRIVATE soccerbiped_test_main Socce
 target_include_directories(soccerbiped_unit_tests PRIVATE support)
 target_compile_definitions(soccerbiped_unit_tests PRIVATE
   SOCCERBIPED_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/libsoccerbiped/data")
-catch_discover_tests(soccerbiped_unit_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit)
+catch_discover_tests(soccerbiped_unit_tests EXTRA_ARGS --warn NoTests TEST_PREFIX "unit: " PROPERTIES LABELS unit)
 
 # ---- layers: no include crosses the core's layers the wrong way -----------
 add_test(NAME "layers: no include crosses a layer the wrong way"
@@ -70,7 +70,7 @@ target_link_libraries(soccerbiped_test_support PUBLIC soccerbiped_builtin_backen
 # The installed kit (contract/) run on every built backend.
 add_executable(soccerbiped_contract_tests contract/main.cpp)
 target_link_libraries(soccerbiped_contract_tests PRIVATE soccerbiped_test_support)
-catch_discover_tests(soccerbiped_contract_tests TEST_PREFIX "contract: " PROPERTIES LABELS contract
+catch_discover_tests(soccerbiped_contract_tests EXTRA_ARGS --warn NoTests TEST_PREFIX "contract: " PROPERTIES LABELS contract
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp")
 
 # ---- scenario tests: the real controllers for seconds to minutes -----------
@@ -79,7 +79,7 @@ add_executable(soccerbiped_scenario_tests scenario/test_walk_scenarios.cpp scena
 target_link_libraries(soccerbiped_scenario_tests PRIVATE soccerbiped_test_main soccerbiped_test_support)
 target_compile_definitions(soccerbiped_scenario_tests PRIVATE
   SOCCERBIPED_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/libsoccerbiped/data")
-catch_discover_tests(soccerbiped_scenario_tests TEST_PREFIX "scenario: " PROPERTIES LABELS scenario)
+catch_discover_tests(soccerbiped_scenario_tests EXTRA_ARGS --warn NoTests TEST_PREFIX "scenario: " PROPERTIES LABELS scenario)
 
 # ---- configure: an engine asked for but missing is an error naming its package
 if(SOCCERBIPED_WITH_MUJOCO)
@@ -200,7 +200,7 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
     --fel off --fel-load ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_walk.json)
   set(_e soccerbiped-eval)
   set(_wp run --family walk-push --trials 2)
-  sb_cli_test("eval: unknown family" ${_e} 2 "unknown family 'dribbel' \\(known: walk-push, push-bisect, footsteps, footsteps-width, footsteps-turn, footsteps-fresh, kick, kick-long, kick-aim, kick-distance, dribble, moving-ball\\)"
+  sb_cli_test("eval: unknown family" ${_e} 2 "unknown family 'dribbel' \\(known: walk-push, push-bisect, walk-speed, footsteps, footsteps-width, footsteps-turn, footsteps-fresh, kick, kick-long, kick-aim, kick-distance, dribble, moving-ball\\)"
     run --family dribbel --trials 2)
   sb_cli_test("eval: unknown contact model" ${_e} 2 "--contact: springs: unknown contact model"
     run --family kick --trials 1 --contact springs)
@@ -236,13 +236,13 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
   # The programs' exception-to-exit-status mapping.
   add_executable(soccerbiped_program_tests cli/test_guarded_main.cpp)
   target_link_libraries(soccerbiped_program_tests PRIVATE soccerbiped_test_main soccerbiped_example_common)
-  catch_discover_tests(soccerbiped_program_tests TEST_PREFIX "cli: " PROPERTIES LABELS cli)
+  catch_discover_tests(soccerbiped_program_tests EXTRA_ARGS --warn NoTests TEST_PREFIX "cli: " PROPERTIES LABELS cli)
 
   # ---- the evaluation tool: its parts, determinism, shards -----------------
   add_executable(soccerbiped_eval_tests eval/test_eval.cpp)
   target_link_libraries(soccerbiped_eval_tests PRIVATE soccerbiped_test_main soccerbiped_eval
     soccerbiped_builtin_backends)
-  catch_discover_tests(soccerbiped_eval_tests TEST_PREFIX "eval: " PROPERTIES LABELS eval)
+  catch_discover_tests(soccerbiped_eval_tests EXTRA_ARGS --warn NoTests TEST_PREFIX "eval: " PROPERTIES LABELS eval)
   foreach(_check determinism shards)
     add_test(NAME "eval: ${_check} of walk-push runs" COMMAND ${CMAKE_COMMAND}
       -DPROGRAM=$<TARGET_FILE:soccerbiped-eval> -DRANGES=${CMAKE_CURRENT_SOURCE_DIR}/eval/short_ranges.json
@@ -262,7 +262,7 @@ endif()
 if(TARGET soccerbiped-optimize)
   add_executable(soccerbiped_optimize_tests optimize/test_optimize.cpp)
   target_link_libraries(soccerbiped_optimize_tests PRIVATE soccerbiped_test_main soccerbiped_optimize)
-  catch_discover_tests(soccerbiped_optimize_tests TEST_PREFIX "optimize: " PROPERTIES LABELS optimize)
+  catch_discover_tests(soccerbiped_optimize_tests EXTRA_ARGS --warn NoTests TEST_PREFIX "optimize: " PROPERTIES LABELS optimize)
   set(_o soccerbiped-optimize)
   set(_od ${CMAKE_CURRENT_SOURCE_DIR}/optimize)
   sb_cli_test("optimize: a parameter that does not exist" ${_o} 2
@@ -346,7 +346,7 @@ if(TARGET soccerbiped-view)
   # The viewer's camera math and trace reader, no display needed.
   add_executable(soccerbiped_viewer_unit_tests viewer/test_view_files.cpp)
   target_link_libraries(soccerbiped_viewer_unit_tests PRIVATE soccerbiped_test_main soccerbiped_viewer_files)
-  catch_discover_tests(soccerbiped_viewer_unit_tests TEST_PREFIX "viewer: " PROPERTIES LABELS viewer)
+  catch_discover_tests(soccerbiped_viewer_unit_tests EXTRA_ARGS --warn NoTests TEST_PREFIX "viewer: " PROPERTIES LABELS viewer)
 
   find_program(SB_XVFB_RUN xvfb-run)
   if(SB_XVFB_RUN)

@@ -14,6 +14,9 @@ namespace soccerbiped::eval {
 FamilyDef walk_push_family();
 /// For evenly spaced directions, the largest survived torso push by bisection.
 FamilyDef push_bisect_family();
+/// The walk asked for each of a list of speeds; success = no fall and the
+/// mean speed once settled within the tolerance.
+FamilyDef walk_speed_family();
 /// The walk asked for runs of footsteps of wandering length and width;
 /// success = no fall and every step within the tolerance.
 FamilyDef footsteps_family();

@@ -1,9 +1,11 @@
 #pragma once
-// The run both push families are made of: the default walk with one torso
-// push, exactly as `soccerbiped-walk --push T,FX,FY,0,DUR` runs it, so every
-// trial can be replayed with the walk program.
+// The run the walk families are made of: the default walk, at its own or a
+// commanded speed, with one torso push or none, exactly as `soccerbiped-walk
+// --speed V --push T,FX,FY,0,DUR` runs it, so every trial can be replayed
+// with the walk program.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "soccerbiped/world/backend_registry.hpp"
@@ -22,6 +24,7 @@ struct PushedWalk {
   double push_duration = 0.2;     ///< [s]
   double force = 0.0;             ///< [N], horizontal
   double direction = 0.0;         ///< [rad] about z from +x (the walking direction)
+  std::optional<double> speed;    ///< commanded walking speed [m/s]; default: the walk file's
   const RunOverrides* overrides = nullptr;  ///< the batch's (--balance, --contact, --dt, walk file); may be null
 };
 

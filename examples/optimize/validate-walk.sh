@@ -5,15 +5,14 @@
 #  1. push-bisect: per direction the largest torso push survived at all four
 #     stride phases; the 8 directions of RESULTS.md, and 8 held-out ones
 #     between them (offset by 22.5°); the figure is the smallest over them;
-#  2. speed tracking: the mean speed over 40–60 s when asked for 0.5, 1.0 and
-#     1.3 m/s (the scenario test's window), from a 40 s and a 60 s run of the
-#     same deterministic walk.
+#  2. speed tracking: the walk-speed family, the COM's mean speed over
+#     40–60 s when asked for 0.5, 1.0 and 1.3 m/s (the scenario test's window).
 #
 #   bash examples/optimize/validate-walk.sh CANDIDATE.json OUT.md [BUILD_DIR]
 #
 # Knobs (environment): BASE (the shipped walk.json), ENGINES (ode,bullet),
 # SEED (302), JOBS (2), BASE_FROM (the OUT.md.d of an earlier run with the same
-# base, engines, seed and build: its base records are taken instead of rerun).
+# base, engines, seed and build: its base push records are taken instead of rerun).
 # The records stay beside OUT.md in OUT.md.d/.
 set -euo pipefail
 
@@ -27,8 +26,7 @@ engines=${ENGINES:-ode,bullet}
 seed=${SEED:-302}
 jobs=${JOBS:-2}
 evaluate=$build/examples/soccerbiped-eval
-walk=$build/examples/soccerbiped-walk
-for p in "$evaluate" "$walk"; do [ -x "$p" ] || { echo "$0: $p not built" >&2; exit 2; }; done
+for p in "$evaluate"; do [ -x "$p" ] || { echo "$0: $p not built" >&2; exit 2; }; done
 for f in "$candidate" "$base"; do [ -r "$f" ] || { echo "$0: $f: cannot read the walk file" >&2; exit 2; }; done
 work=$out.d
 rm -rf "$work"
@@ -39,25 +37,19 @@ jq '."push-bisect".first_direction_deg = 22.5' "$root/examples/eval/ranges.json"
 
 runs=(base candidate)
 if [ -n "${BASE_FROM:-}" ]; then
-  cp "$BASE_FROM"/base-* "$work"/
+  cp "$BASE_FROM"/base-bisect*.jsonl "$work"/
   runs=(candidate)
 fi
-for who in "${runs[@]}"; do
+for who in base candidate; do
   file=$base; [ $who = candidate ] && file=$candidate
-  "$evaluate" run --family push-bisect --trials 8 --backend "$engines" --seed "$seed" --jobs "$jobs" \
-    --walk-controller "$file" --out "$work/$who-bisect.jsonl" >/dev/null
-  "$evaluate" run --family push-bisect --trials 8 --backend "$engines" --seed "$seed" --jobs "$jobs" \
-    --walk-controller "$file" --ranges "$work/ranges-offset.json" --out "$work/$who-bisect-offset.jsonl" >/dev/null
-  for engine in ${engines//,/ }; do
-    for speed in 0.5 1.0 1.3; do
-      for t in 40 60; do
-        "$walk" --backend "$engine" --controller "$file" --speed "$speed" --duration "$t" --seed "$seed" \
-          --report "$work/$who-$engine-$speed-$t.json" >/dev/null &
-        [ "$(jobs -r | wc -l)" -lt "$jobs" ] || wait -n
-      done
-    done
-  done
-  wait
+  if [[ " ${runs[*]} " == *" $who "* ]]; then
+    "$evaluate" run --family push-bisect --trials 8 --backend "$engines" --seed "$seed" --jobs "$jobs" \
+      --walk-controller "$file" --out "$work/$who-bisect.jsonl" >/dev/null
+    "$evaluate" run --family push-bisect --trials 8 --backend "$engines" --seed "$seed" --jobs "$jobs" \
+      --walk-controller "$file" --ranges "$work/ranges-offset.json" --out "$work/$who-bisect-offset.jsonl" >/dev/null
+  fi
+  "$evaluate" run --family walk-speed --trials 3 --backend "$engines" --seed "$seed" --jobs "$jobs" \
+    --walk-controller "$file" --out "$work/$who-speed.jsonl" >/dev/null
 done
 
 python3 - "$work" "$out" "$engines" "$seed" "$candidate" "$base" <<'PY'
@@ -75,10 +67,11 @@ def bisect(who, engine):
     return thresholds
 
 def speed(who, engine, v):
-    x = [json.load(open(f"{work}/{who}-{engine}-{v}-{t}.json")) for t in (40, 60)]
-    if any(r["fell"] for r in x):
-        return None
-    return (x[1]["biped"]["end"][0] - x[0]["biped"]["end"][0]) / 20.0
+    for line in open(f"{work}/{who}-speed.jsonl"):
+        r = json.loads(line)
+        if r["backend"] == engine and r["params"]["speed"] == v:
+            return None if r["fell"] else r["metrics"]["speed"]
+    raise SystemExit(f"{who} on {engine}: no walk-speed record at {v} m/s")
 
 lines = [f"Push-bisect and speed tracking at 2 kHz, seed {seed}: the shipped walk (`{base}`) against `{candidate}`.", "",
          "| engine | walk | smallest survived [N], 8 directions | 8 held-out directions | all 16 | weakest direction [deg] | "

@@ -118,7 +118,7 @@ TEST_CASE("ranges errors name the file, the JSON path and the reason") {
   CHECK_THROWS_WITH(RangesFile::load("/no/such/ranges.json"),
                     Equals("/no/such/ranges.json: cannot open file for reading"));
   CHECK_THROWS_WITH(find_family("penalty"),
-                    Equals("--family: unknown family 'penalty' (known: walk-push, push-bisect, footsteps, footsteps-width, "
+                    Equals("--family: unknown family 'penalty' (known: walk-push, push-bisect, walk-speed, footsteps, footsteps-width, "
                            "footsteps-turn, footsteps-fresh, kick, kick-long, kick-aim, "
                            "kick-distance, "
                            "dribble, moving-ball)"));
@@ -371,4 +371,52 @@ TEST_CASE("footsteps rejects a fractional step count and a run too short for its
                     Equals("r.json: /footsteps/steps: must be a whole number in [1, 200], got 2.5"));
   CHECK_THROWS_WITH(configure(R"("duration": 10, "steps": 20)"),
                     Equals("r.json: /footsteps/duration: 10 s is too short for 20 steps (at least 20 s)"));
+}
+
+TEST_CASE("walk-speed cycles its speeds and judges the settled mean speed against the tolerance", "[engine]") {
+  // Short runs: 6 s, the speed taken over 4-6 s; 0.9 m/s is the walk's own
+  // speed, 2.5 m/s one it cannot reach, so one trial passes and one fails.
+  const RangesFile file = RangesFile::parse(R"({"schema": "soccerbiped.eval-ranges/1", "walk-speed": {
+      "duration": 6, "window_start": 4, "speeds": [0.9, 2.5], "tolerance": 0.15}})",
+                                            "r.json");
+  const FamilyDef& family = find_family("walk-speed");
+  BatchPlan plan;
+  plan.family = &family;
+  plan.trial = family.configure(file.section("walk-speed"), {});
+  plan.backends = {builtin_backends().names().front()};
+  plan.trials = 3;
+  const std::vector<TrialRecord> records = run_batch(plan, builtin_backends());
+  REQUIRE(records.size() == 3);
+  CHECK(records[0].params["speed"] == 0.9);
+  CHECK(records[1].params["speed"] == 2.5);
+  CHECK(records[2].params["speed"] == 0.9);
+  for (const TrialRecord& r : records) {
+    REQUIRE_FALSE(r.fell);
+    const double speed = *r.metrics.at("speed"), error = *r.metrics.at("speed_error");
+    CHECK(error == Approx(speed / r.params["speed"].get<double>() - 1.0));
+    CHECK(r.success == (std::abs(error) <= 0.15));
+    CHECK_THAT(r.replay, Contains("--speed " + std::string(r.params["speed"] == 0.9 ? "0.9" : "2.5")));
+  }
+  CHECK(records[0].success);
+  CHECK_FALSE(records[1].success);
+  CHECK(*records[1].metrics.at("speed") < 2.0);
+}
+
+TEST_CASE("walk-speed rejects a window after the run and a speed beyond the walk's commands") {
+  const auto configure = [](const std::string& section, RunSettings settings = {}) {
+    const RangesFile f = RangesFile::parse(
+        R"({"schema": "soccerbiped.eval-ranges/1", "walk-speed": {"tolerance": 0.05, )" + section + "}}", "r.json");
+    find_family("walk-speed").configure(f.section("walk-speed"), settings);
+  };
+  CHECK_NOTHROW(configure(R"("duration": 60, "window_start": 40, "speeds": [0.5, 1.3])"));
+  CHECK_THROWS_WITH(configure(R"("duration": 30, "window_start": 40, "speeds": [0.5])"),
+                    Equals("r.json: /walk-speed/duration: 30 s ends before the speed window starts (40 s)"));
+  RunSettings short_run;
+  short_run.duration = 20.0;
+  CHECK_THROWS_WITH(configure(R"("duration": 60, "window_start": 40, "speeds": [0.5])", short_run),
+                    Equals("--duration: 20 s ends before the speed window starts (40 s)"));
+  CHECK_THROWS_WITH(configure(R"("duration": 60, "window_start": 40, "speeds": [0.5, 4])"),
+                    StartsWith("r.json: /walk-speed/speeds/1: "));
+  CHECK_THROWS_WITH(configure(R"("duration": 60, "window_start": 40, "speeds": [])"),
+                    StartsWith("r.json: /walk-speed/speeds: "));
 }

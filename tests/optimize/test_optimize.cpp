@@ -77,7 +77,7 @@ TEST_CASE("a study reads its parameters' base values from the base files") {
   CHECK(s.sigma0 == 0.2);
 }
 
-TEST_CASE("the search may run at a cheaper step; the held-out runs take the shipped one unless told") {
+TEST_CASE("the search may run at a cheaper step — the held-out runs take the shipped one unless told") {
   json j = valid_study();
   j["dt"] = 0.001;
   j["solver"] = "iterative";

@@ -223,10 +223,18 @@ TEST_CASE("pushes of 300 N forward, backward, left and right: no fall within 5 s
 // weakest push on either engine (356 N forward on ODE, 319 N to the sides on
 // Bullet), it keeps its feet forward and to both sides at every phase, and
 // the default walk does not.
-TEST_CASE("the push-optimised walk keeps its feet at 380 N forward and sideways; the default walk does not", "[scenario]") {
+namespace {
+
+WalkControllerDef push_optimised_walk() {
+  return load_walk_controller_file(SOCCERBIPED_SOURCE_DATA_DIR "/controllers/walk_push.json", default_character());
+}
+
+}  // namespace
+
+TEST_CASE("the push-optimised walk keeps its feet at 380 N forward and sideways — the default does not",
+          "[scenario]") {
   const std::string backend = GENERATE(from_range(backend_names()));
-  const WalkControllerDef optimised =
-      load_walk_controller_file(SOCCERBIPED_SOURCE_DATA_DIR "/controllers/walk_push.json", default_character());
+  const WalkControllerDef optimised = push_optimised_walk();
   const double stride = 0.906;  // two steps of the default walk [s]
   const double force = 380.0;   // [N]
   int default_falls = 0;
@@ -241,6 +249,20 @@ TEST_CASE("the push-optimised walk keeps its feet at 380 N forward and sideways;
       CHECK_FALSE(run_scenario(s, backends()).fell);
     }
   CHECK(default_falls > 0);
+}
+
+TEST_CASE("the push-optimised walk meets 0.5, 1.0 and 1.3 m/s within 5 percent", "[scenario]") {
+  // The push study's bar: its pushes were searched at 0.9 m/s, the slow
+  // walk's schedule in a stage of its own.
+  const std::string backend = GENERATE(from_range(backend_names()));
+  const double speed = GENERATE(0.5, 1.0, 1.3);
+  INFO("backend " << backend << ", speed " << speed);
+  Scenario s = walk(backend, 60.0);
+  s.controller = push_optimised_walk();
+  s.speed = speed;
+  const ScenarioReport r = run_scenario(s, backends());
+  REQUIRE_FALSE(r.fell);
+  CHECK(r.mean_speed_along(0.0, 40.0, 60.0) == Approx(speed).epsilon(0.05));
 }
 
 TEST_CASE("a push that blows the engine up is an error naming the body and time, not a fall", "[scenario]") {

@@ -117,7 +117,7 @@ TEST_CASE("penalty ground: a law too stiff for the step is warned about per foot
   CHECK(penalty_stability_warnings(m, 5e-5).empty());
 }
 
-TEST_CASE("contact models are named engine and penalty; anything else is an error naming the source") {
+TEST_CASE("contact models are named engine and penalty — anything else is an error naming the source") {
   CHECK(parse_contact_model("engine", "--contact") == ContactModel::kEngine);
   CHECK(parse_contact_model("penalty", "--contact") == ContactModel::kPenalty);
   CHECK(std::string(contact_model_name(ContactModel::kPenalty)) == "penalty");

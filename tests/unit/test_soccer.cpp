@@ -43,7 +43,7 @@ std::string error_of(const std::string& json) {
 
 }  // namespace
 
-TEST_CASE("a goal faces its release point; posts and bar sit at the mouth's edges") {
+TEST_CASE("a goal faces its release point — posts and bar sit at the mouth's edges") {
   const Goal goal = goal_at_ten();
   CHECK(goal.normal_W().isApprox(Eigen::Vector2d(-1.0, 0.0)));
   CHECK(goal.line_W().isApprox(Eigen::Vector2d(0.0, 1.0)));  // left, seen from the field
@@ -118,7 +118,7 @@ TEST_CASE("a rolling ball decelerates at 0.6 rho g / r and stops where v^2/2a sa
   CHECK(predict_rolling_ball(Eigen::Vector2d::Zero(), v, p, 1.0).norm() == Approx(5.0 - 0.5 * a));
 }
 
-TEST_CASE("intercepting a ball: at rest it is where it lies; rolling away it is met farther on") {
+TEST_CASE("intercepting a ball: at rest it is where it lies — rolling away it is met farther on") {
   BallParams p;
   const Intercept still = intercept_rolling_ball(Eigen::Vector2d(4.0, 0.0), Eigen::Vector2d::Zero(), p,
                                                  Eigen::Vector2d::Zero(), 1.0);
@@ -217,7 +217,7 @@ TEST_CASE("the kick step flexes hip and knee, snaps the knee, aims, then holds t
   CHECK(follow.knee_gain_scale->kd == Approx(def.post_knee_gain_scale.kd));
 }
 
-TEST_CASE("the approach: behind the ball on its line, walk on; off it, side-step back; ahead, go round") {
+TEST_CASE("the approach: behind the ball on its line, walk on — off it, side-step back — ahead, go round") {
   ApproachDef def;
   const BallApproach approach(def, BallParams{});
   const Eigen::Vector2d ball(3.0, 0.0), target(14.0, 0.0), still(0.0, 0.0);
@@ -279,7 +279,7 @@ TEST_CASE("the approach slows down to turn: full speed facing its way, turn spee
   CHECK(askew == Approx(0.5 * (def.speed + def.turn_speed)).margin(0.02));
 }
 
-TEST_CASE("skill files: the built-in ones load; bad values name file, path and reason") {
+TEST_CASE("skill files: the built-in ones load — bad values name file, path and reason") {
   const SoccerControllerDef kick = default_kick_controller();
   CHECK(kick.name == "kick");
   CHECK(kick.kick.attempts >= 1);

@@ -104,7 +104,7 @@ TEST_CASE("gait FSM: without contact a state ends at T, or at 1.5 T when it wait
   CHECK(ticks_to_end(true) == Approx(1500).margin(1));
 }
 
-TEST_CASE("gait FSM: the stance rule picks the next stance; the next state starts at phase 0") {
+TEST_CASE("gait FSM: the stance rule picks the next stance — the next state starts at phase 0") {
   WalkControllerDef def = walk_def();
   const GaitFsm fsm(def);
   GaitMemory m = fsm.initial_memory();
@@ -253,7 +253,7 @@ TEST_CASE("virtual torso: the hips make the pelvis feel the torso torque, split 
   CHECK(tau[legs.hip_of(Side::kLeft)].x() == Approx(-600.0));
 }
 
-TEST_CASE("walk controller: compute is const, its memory a snapshot; a touch-down swaps the stance") {
+TEST_CASE("walk controller: compute is const, its memory a snapshot — a touch-down swaps the stance") {
   const WalkController walk(model(), walk_def(), kDt);
   WalkMemory memory = walk.initial_memory();
   WalkCommand command;

@@ -51,7 +51,7 @@ const std::string kHeader =
     "ball_x,ball_y,ball_z,task,lankle_x,lankle_y,lankle_z,rankle_x,rankle_y,rankle_z,along,cross,on_line\n";
 }  // namespace
 
-TEST_CASE("a trace reads back with and without a ball; bad traces name the file and line") {
+TEST_CASE("a trace reads back with and without a ball — bad traces name the file and line") {
   const std::string path = write_temp(
       "good", kHeader +
                   "0.0050,0.1,0.2,1.0,0,0,0,0.3,0.3,L,0.1,1.0,800.0,0.0,,,,walk,0.1,0.1,0.05,0.1,-0.1,0.05,,,\n"

@@ -56,7 +56,7 @@ double resting_depth(const std::string& backend, double seconds) {
 
 }  // namespace
 
-TEST_CASE("a body kept off the ground falls through it; other bodies and the ball still rest on it") {
+TEST_CASE("a body kept off the ground falls through it — other bodies and the ball still rest on it") {
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);
   auto world = backends().create(backend);
