@@ -68,7 +68,8 @@ TrialFn configure(const RangesSection& s, const RunSettings& settings) {
   g.window_start = s.number("window_start");
   g.speeds = s.numbers("speeds", 0.05, kMaxWalkSpeed);
   g.tolerance = s.positive("tolerance");
-  if (!(g.window_start >= 0.0 && g.window_start < g.duration)) {
+  if (g.window_start < 0.0) s.fail("window_start", fmt::format("must be >= 0 s, got {}", g.window_start));
+  if (!(g.window_start < g.duration)) {
     const std::string reason = fmt::format("{} s ends before the speed window starts ({} s)", g.duration, g.window_start);
     if (settings.duration) throw DataError("--duration", "", reason);
     s.fail("duration", reason);

@@ -409,6 +409,8 @@ TEST_CASE("walk-speed rejects a window after the run and a speed beyond the walk
     find_family("walk-speed").configure(f.section("walk-speed"), settings);
   };
   CHECK_NOTHROW(configure(R"("duration": 60, "window_start": 40, "speeds": [0.5, 1.3])"));
+  CHECK_THROWS_WITH(configure(R"("duration": 60, "window_start": -1, "speeds": [0.5])"),
+                    Equals("r.json: /walk-speed/window_start: must be >= 0 s, got -1"));
   CHECK_THROWS_WITH(configure(R"("duration": 30, "window_start": 40, "speeds": [0.5])"),
                     Equals("r.json: /walk-speed/duration: 30 s ends before the speed window starts (40 s)"));
   RunSettings short_run;
