@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "soccerbiped/sim/report_json.hpp"
+
 namespace soccerbiped::eval {
 
 PushedWalkRun run_pushed_walk(const PushedWalk& w, const BackendRegistry& backends) {
@@ -26,6 +28,14 @@ PushedWalkRun run_pushed_walk(const PushedWalk& w, const BackendRegistry& backen
   if (w.force > 0)
     run.replay += fmt::format(" --push {},{},{},0,{}", w.push_start, force_W.x(), force_W.y(), w.push_duration);
   return run;
+}
+
+void show_run(const PushedWalkRun& run, TrialResult* out) {
+  out->sim_time = run.report.sim_time;
+  out->wall_time = run.report.wall_time;
+  out->report_json = report_to_json(run.report);
+  out->non_finite = non_finite_numbers(run.report);
+  out->replay = run.replay;
 }
 
 }  // namespace soccerbiped::eval

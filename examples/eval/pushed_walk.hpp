@@ -11,6 +11,7 @@
 #include "soccerbiped/world/backend_registry.hpp"
 #include "soccerbiped/sim/scenario.hpp"
 #include "soccerbiped/sim/report.hpp"
+#include "family.hpp"
 #include "run_overrides.hpp"
 
 namespace soccerbiped::eval {
@@ -34,5 +35,9 @@ struct PushedWalkRun {
 };
 
 PushedWalkRun run_pushed_walk(const PushedWalk& walk, const BackendRegistry& backends);
+
+/// The part of a trial every walk family fills alike from the run it shows:
+/// its times, its report and that report's non-finite numbers, its replay.
+void show_run(const PushedWalkRun& run, TrialResult* out);
 
 }  // namespace soccerbiped::eval

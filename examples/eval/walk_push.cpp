@@ -12,7 +12,6 @@
 #include "pushed_walk.hpp"
 #include "soccerbiped/model/data_error.hpp"
 #include "soccerbiped/sim/scenario.hpp"
-#include "soccerbiped/sim/report_json.hpp"
 #include "soccerbiped/sim/report.hpp"
 #include "summary.hpp"
 
@@ -57,11 +56,7 @@ TrialResult run_trial(const WalkPushRanges& g, const TrialInput& in) {
   out.metrics["lateral_offset"] = if_survived(std::abs(r.biped_end.y() - r.biped_start.y()));
   out.metrics["fall_after_push"] =
       r.fall_time ? std::optional<double>(*r.fall_time - w.push_start) : std::nullopt;
-  out.sim_time = r.sim_time;
-  out.wall_time = r.wall_time;
-  out.report_json = report_to_json(r);
-  out.non_finite = non_finite_numbers(r);
-  out.replay = run.replay;
+  show_run(run, &out);
   return out;
 }
 

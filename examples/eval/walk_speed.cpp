@@ -16,7 +16,6 @@
 #include "pushed_walk.hpp"
 #include "soccerbiped/model/data_error.hpp"
 #include "soccerbiped/sim/scenario.hpp"
-#include "soccerbiped/sim/report_json.hpp"
 #include "soccerbiped/sim/report.hpp"
 
 namespace soccerbiped::eval {
@@ -53,11 +52,7 @@ TrialResult run_trial(const WalkSpeedRanges& g, const TrialInput& in) {
     out.metrics["speed"] = std::nullopt;
     out.metrics["speed_error"] = std::nullopt;
   }
-  out.sim_time = r.sim_time;
-  out.wall_time = r.wall_time;
-  out.report_json = report_to_json(r);
-  out.non_finite = non_finite_numbers(r);
-  out.replay = run.replay;
+  show_run(run, &out);
   return out;
 }
 

@@ -14,16 +14,6 @@
 namespace soccerbiped::optimize {
 namespace {
 
-std::vector<double> metric_values(const Objective& o, const std::vector<const eval::TrialRecord*>& records) {
-  std::vector<double> values;
-  for (const eval::TrialRecord* r : records) {
-    const auto it = r->metrics.find(o.metric);
-    if (it != r->metrics.end() && it->second && std::isfinite(*it->second))
-      values.push_back(o.absolute ? std::abs(*it->second) : *it->second);
-  }
-  return values;
-}
-
 // The q-quantile by linear interpolation between order statistics.
 double quantile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
@@ -35,8 +25,21 @@ double quantile(std::vector<double> v, double q) {
 
 }  // namespace
 
+std::vector<double> metric_values(const Objective& o, const std::vector<const eval::TrialRecord*>& records) {
+  const double worst = o.maximize ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+  std::vector<double> values;
+  for (const eval::TrialRecord* r : records) {
+    const auto it = r->metrics.find(o.metric);
+    if (it != r->metrics.end() && it->second && std::isfinite(*it->second))
+      values.push_back(o.absolute ? std::abs(*it->second) : *it->second);
+    else if (o.missing_is_worst)
+      values.push_back(worst);
+  }
+  return values;
+}
+
 std::string objective_label(const Objective& o) {
-  const std::string m = o.absolute ? "|" + o.metric + "|" : o.metric;
+  const std::string m = (o.absolute ? "|" + o.metric + "|" : o.metric) + (o.missing_is_worst ? " (none: worst)" : "");
   switch (o.statistic) {
     case Statistic::kSuccessRate: return "success rate";
     case Statistic::kFractionWithin: return fmt::format("fraction with {} ≤ {}", m, o.bound);

@@ -28,6 +28,11 @@ struct Score {
 /// The statistic in words: "0.85-quantile of |rest_error|", "success rate", ...
 std::string objective_label(const Objective& objective);
 
+/// The objective's metric over records (|metric| when absolute), in record
+/// order; a record without it is left out, or enters as the worst value
+/// (+inf when minimising, -inf when maximising) when missing_is_worst.
+std::vector<double> metric_values(const Objective& objective, const std::vector<const eval::TrialRecord*>& records);
+
 /// The statistic of one set of records (one engine's); NaN when no record has the metric.
 double statistic_of(const Objective& objective, const std::vector<const eval::TrialRecord*>& records);
 

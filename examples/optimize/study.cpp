@@ -96,7 +96,8 @@ Statistic parse_statistic(const Reader& r, const std::string& name, const std::s
 
 Objective parse_objective(const Reader& r, const json& j, const eval::FamilyDef& family) {
   const std::string p = "/objective";
-  r.allow_only(j, p, {"statistic", "metric", "bound", "quantile", "absolute", "goal", "fall_penalty", "engines"});
+  r.allow_only(j, p, {"statistic", "metric", "bound", "quantile", "absolute", "missing", "goal", "fall_penalty",
+                      "engines"});
   Objective o;
   o.statistic = parse_statistic(r, r.text(j, p, "statistic"), p + "/statistic");
   if (o.statistic != Statistic::kSuccessRate) {
@@ -121,6 +122,12 @@ Objective parse_objective(const Reader& r, const json& j, const eval::FamilyDef&
     if (!j["absolute"].is_boolean()) r.fail(p + "/absolute", "expected true or false");
     o.absolute = j["absolute"].get<bool>();
   }
+  const std::string missing = r.text(j, p, "missing", "skip");
+  if (missing != "skip" && missing != "worst")
+    r.fail(p + "/missing", fmt::format("expected skip or worst, got '{}'", missing));
+  if (missing == "worst" && o.statistic == Statistic::kSuccessRate)
+    r.fail(p + "/missing", "success_rate takes no metric, so nothing can be missing");
+  o.missing_is_worst = missing == "worst";
   const std::string goal = r.text(j, p, "goal");
   if (goal != "maximize" && goal != "minimize") r.fail(p + "/goal", fmt::format("expected maximize or minimize, got '{}'", goal));
   o.maximize = goal == "maximize";

@@ -33,7 +33,7 @@ struct Parameter {
 enum class Statistic {
   kSuccessRate,     ///< fraction of trials with success
   kFractionWithin,  ///< fraction of trials with |metric| <= bound (a missing metric is outside)
-  kMedian, kMean, kMin, kMax, kQuantile  ///< of the metric over the trials that have it
+  kMedian, kMean, kMin, kMax, kQuantile  ///< of the metric over the trials that have it (or see missing_is_worst)
 };
 
 struct Objective {
@@ -42,6 +42,11 @@ struct Objective {
   double bound = 0.0;          ///< fraction_within
   double quantile = 0.5;       ///< quantile
   bool absolute = false;       ///< use |metric| (e.g. a signed error)
+  /// A trial without the metric (a kick that never scored has no goal time)
+  /// counts as the worst value there is, instead of being left out: the
+  /// median time to goal of a batch where a third never score is not the
+  /// median of the two thirds that did.
+  bool missing_is_worst = false;
   bool maximize = true;
   /// Added per engine, times the fraction of trials that fell, to a minimised
   /// objective (subtracted from a maximised one).

@@ -49,11 +49,7 @@ Estimate estimate(const Objective& o, const std::vector<const eval::TrialRecord*
     e.lower = ci.lower;
     e.upper = ci.upper;
   } else if (o.statistic == Statistic::kMedian || o.statistic == Statistic::kQuantile) {
-    std::vector<double> values;
-    for (const eval::TrialRecord* r : records) {
-      const auto it = r->metrics.find(o.metric);
-      if (it != r->metrics.end() && it->second) values.push_back(o.absolute ? std::abs(*it->second) : *it->second);
-    }
+    std::vector<double> values = metric_values(o, records);
     std::sort(values.begin(), values.end());
     if (const auto ranks = order_statistic_ranks(values.size(), o.statistic == Statistic::kMedian ? 0.5 : o.quantile)) {
       e.lower = values[ranks->first];

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -159,6 +160,12 @@ TEST_CASE("a bad study is refused with the file, the JSON path and the reason") 
   CHECK(with([](json& k) { k["reevaluate"] = {{"top", 2}, {"seeds", {9, 3}}}; }) ==
         "s.json: /reevaluate/seeds/1: seed 3 is also searched on or held out: re-evaluation seeds must be others");
   CHECK(with([](json& k) { k["reevaluate"] = {{"top", 2}, {"seeds", {9}}}; }) == "no error");
+  CHECK(with([](json& k) { k["objective"]["missing"] = "ignore"; }) ==
+        "s.json: /objective/missing: expected skip or worst, got 'ignore'");
+  CHECK(with([](json& k) {
+          k["objective"] = {{"statistic", "success_rate"}, {"goal", "maximize"}, {"missing", "worst"}};
+        }) == "s.json: /objective/missing: success_rate takes no metric, so nothing can be missing");
+  CHECK(parse([&] { json k = j; k["objective"]["missing"] = "worst"; return k; }()).objective.missing_is_worst);
   CHECK(with([](json& k) { k["family"] = "walk-push"; }) == "s.json: /parameters/0/file: the walk-push family runs no skill");
   CHECK(with([](json& k) { k["trials"] = 2.5; }) == "s.json: /trials: expected a whole number in [1, 100000], got 2.5");
   CHECK(with([](json& k) { k["cmaes"] = {{"sigma0", 0.0}}; }) == "s.json: /cmaes/sigma0: must be in (0, 1], got 0");
@@ -213,6 +220,33 @@ TEST_CASE("objectives: statistics per engine, falls, engines combined") {
   o.statistic = Statistic::kMin;
   CHECK(statistic_of(o, ode) == Approx(0.1));
   CHECK_THROWS_WITH(score_records(o, {"mujoco"}, records), "no trial records of engine mujoco");
+}
+
+TEST_CASE("a trial without the metric can count as the worst value instead of being left out") {
+  Objective o;
+  o.statistic = Statistic::kMedian;
+  o.metric = "rest_error";
+  o.maximize = false;
+  // Two of five never have the metric (a kick that never scored has no goal time).
+  const std::vector<eval::TrialRecord> records = {record("ode", 5.0, true), record("ode", 6.0, true),
+                                                  record("ode", 7.0, true), record("ode", std::nullopt, false),
+                                                  record("ode", std::nullopt, false)};
+  std::vector<const eval::TrialRecord*> ode;
+  for (const auto& r : records) ode.push_back(&r);
+  CHECK(statistic_of(o, ode) == Approx(6.0));  // left out: the median of the three that scored
+  o.missing_is_worst = true;
+  CHECK(statistic_of(o, ode) == Approx(7.0));  // 5, 6, 7, inf, inf
+  CHECK(metric_values(o, ode).back() == std::numeric_limits<double>::infinity());
+  o.maximize = true;
+  CHECK(statistic_of(o, ode) == Approx(5.0));  // -inf, -inf, 5, 6, 7
+  o.maximize = false;
+  std::vector<eval::TrialRecord> most_missing(records.begin(), records.begin() + 2);
+  for (int i = 0; i < 3; ++i) most_missing.push_back(record("ode", std::nullopt, false));
+  most_missing.push_back(record("bullet", 1.0, true));
+  // A median that is itself missing scores as badly as any statistic can, a finite number for CMA-ES.
+  const Score s = score_records(o, {"ode", "bullet"}, most_missing);
+  CHECK(s.objective == Approx(1e6 + 1.0));
+  CHECK(objective_label(o) == "median rest_error (none: worst)");
 }
 
 TEST_CASE("validation intervals: Wilson for rates, order statistics for a median") {
