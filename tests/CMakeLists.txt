@@ -281,6 +281,9 @@ if(TARGET soccerbiped-optimize)
   sb_cli_test("optimize: validate without held-out seeds" ${_o} 2
     "no_held_out.json: /held_out: missing: validate needs held-out seeds"
     validate ${_od}/no_held_out.json --candidate ${CMAKE_CURRENT_BINARY_DIR}/optimize/bad)
+  sb_cli_test("optimize: validate on a seed the search saw" ${_o} 2
+    "--seeds: seed 5 is searched or re-evaluated on by .*tiny_kick_distance.json: held-out seeds must be others"
+    validate ${_od}/tiny_kick_distance.json --candidate ${CMAKE_CURRENT_BINARY_DIR}/optimize/bad --seeds 900,5)
   # No sbatch on PATH: the launcher says so before anything runs.
   add_test(NAME "cli: optimize: slurm without sbatch" COMMAND ${CMAKE_COMMAND}
     -DPROGRAM=${CMAKE_COMMAND} "-DARGS=-E|env|PATH=/nonexistent|$<TARGET_FILE:soccerbiped-optimize>|run|${_od}/tiny_kick_distance.json|--out|${CMAKE_CURRENT_BINARY_DIR}/optimize/bad|--launcher|slurm"

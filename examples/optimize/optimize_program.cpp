@@ -11,6 +11,7 @@
 #include <thread>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "example_cli.hpp"
 #include "history.hpp"
@@ -116,6 +117,13 @@ int main(int argc, char** argv) {
   CLI::App* check = app.add_subcommand("validate", "the base and a candidate on the study's held-out seeds");
   check->add_option("study", study_path, "study file")->required();
   check->add_option("--candidate", candidate_dir, "a run's output directory (its best-walk.json, best-skill.json)")->required();
+  std::vector<std::uint64_t> other_seeds;
+  int other_trials = 0;
+  check->add_option("--seeds", other_seeds,
+                    "held-out seeds instead of the study's (a second validation; never a seed searched or "
+                    "re-evaluated on)")->delimiter(',');
+  check->add_option("--trials", other_trials, "held-out trials per engine and seed instead of the study's")
+      ->check(CLI::Range(1, 100000));
   add_launch_options(check, &launch);
 
   std::string history_path, svg_path;
@@ -128,7 +136,13 @@ int main(int argc, char** argv) {
   dry->add_option("study", study_path, "study file")->required();
 
   return examples::guarded_main(app, argc, argv, [&]() -> int {
-    const Study study = load_study(study_path, backends.names());
+    Study study = load_study(study_path, backends.names());
+    std::string validation_dir = candidate_dir + "/validation";
+    if (!other_seeds.empty()) {
+      use_held_out_seeds(&study, other_seeds, "--seeds");
+      validation_dir += fmt::format("-{}", fmt::join(other_seeds, "-"));  // beside the study's, not over it
+    }
+    if (other_trials > 0) study.held_out_trials = other_trials;
     if (*dry) {
       std::printf("%s: %s on %zu engine(s), %d trials × %zu seed(s) per candidate, %d evaluations\n", study.name.c_str(),
                   study.family.c_str(), study.engines.size(), study.trials, study.seeds.size(),
@@ -153,7 +167,7 @@ int main(int argc, char** argv) {
       const std::filesystem::path dir(candidate_dir);
       CandidateFiles files{read_text_file(dir / "best-walk.json", "--candidate"), ""};
       if (!study.skill_text.empty()) files.skill_json = read_text_file(dir / "best-skill.json", "--candidate");
-      std::printf("%s", validation_table(study, validate(study, files, launcher, backends, candidate_dir + "/validation")).c_str());
+      std::printf("%s", validation_table(study, validate(study, files, launcher, backends, validation_dir)).c_str());
       return 0;
     } catch (const std::runtime_error& e) {
       if (dynamic_cast<const DataError*>(&e)) throw;  // bad input: exit 2

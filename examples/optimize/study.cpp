@@ -311,4 +311,18 @@ CandidateFiles candidate_files(const Study& study, const std::vector<double>& x)
   return {walk.dump(2) + "\n", skill.is_null() ? "" : skill.dump(2) + "\n"};
 }
 
+void use_held_out_seeds(Study* study, const std::vector<std::uint64_t>& seeds, const std::string& where) {
+  const auto in = [](const std::vector<std::uint64_t>& list, std::uint64_t seed) {
+    return std::find(list.begin(), list.end(), seed) != list.end();
+  };
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    if (in(study->seeds, seeds[i]) || in(study->reevaluation_seeds, seeds[i]))
+      throw DataError(where, "", fmt::format("seed {} is searched or re-evaluated on by {}: held-out seeds must be others",
+                                             seeds[i], study->source));
+    if (std::find(seeds.begin(), seeds.begin() + static_cast<std::ptrdiff_t>(i), seeds[i]) != seeds.begin() + static_cast<std::ptrdiff_t>(i))
+      throw DataError(where, "", fmt::format("seed {} is listed twice", seeds[i]));
+  }
+  study->held_out_seeds = seeds;
+}
+
 }  // namespace soccerbiped::optimize

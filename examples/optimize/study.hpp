@@ -104,6 +104,11 @@ Study load_study(const std::string& path, const std::vector<std::string>& known_
 Study parse_study(const std::string& json_text, const std::string& source,
                   const std::vector<std::string>& known_engines);
 
+/// Validates on `seeds` instead of the study's held-out ones (a second, larger
+/// validation); throws DataError naming `where` when one of them was searched
+/// or re-evaluated on, or is listed twice.
+void use_held_out_seeds(Study* study, const std::vector<std::uint64_t>& seeds, const std::string& where);
+
 /// The walk and skill file texts with the candidate's values written in
 /// (x in the parameters' order, in their own units).
 struct CandidateFiles {

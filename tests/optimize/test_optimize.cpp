@@ -173,6 +173,20 @@ TEST_CASE("a bad study is refused with the file, the JSON path and the reason") 
   CHECK_THROWS_AS(parse_study("{\"schema\": ", "s.json", kEngines), DataError);
 }
 
+TEST_CASE("a second validation may take other held-out seeds, never one the search saw") {
+  json j = valid_study();
+  j["reevaluate"] = {{"top", 2}, {"seeds", {9}}};
+  Study s = parse(j);
+  use_held_out_seeds(&s, {11, 12}, "--seeds");
+  CHECK(s.held_out_seeds == std::vector<std::uint64_t>{11, 12});
+  CHECK_THROWS_WITH(use_held_out_seeds(&s, {11, 2}, "--seeds"),
+                    "--seeds: seed 2 is searched or re-evaluated on by s.json: held-out seeds must be others");
+  CHECK_THROWS_WITH(use_held_out_seeds(&s, {9}, "--seeds"),
+                    "--seeds: seed 9 is searched or re-evaluated on by s.json: held-out seeds must be others");
+  CHECK_THROWS_WITH(use_held_out_seeds(&s, {13, 13}, "--seeds"), "--seeds: seed 13 is listed twice");
+  CHECK(s.held_out_seeds == std::vector<std::uint64_t>{11, 12});  // a refused list changes nothing
+}
+
 TEST_CASE("a candidate's files carry its values and keep everything else") {
   const Study s = parse(valid_study());
   const CandidateFiles files = candidate_files(s, {2.0, 10.5, 250.0});

@@ -128,6 +128,37 @@ TEST_CASE("aimed kicks into a 2 m wide goal at 11 m", "[scenario][soccer]") {
   CHECK(0.5 * (misses[4] + misses[5]) <= 0.5);  // the target for the median miss
 }
 
+TEST_CASE("the quick-kick approach scores within 10 s where the default walks round the ball", "[scenario][soccer]") {
+  // Three held-out starts of the quick-kick study (seeds 502 and 503, as drawn: the
+  // loop depends on where the walker meets the line, and rounded starts can
+  // meet it elsewhere) where kick.json's approach reaches the ball off the line,
+  // goes back behind it and loops (15–21 s to the goal on every engine):
+  // kick_quick.json follows the line instead.
+  const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> starts = {
+      {{2.5505907788689504, -1.9220967896677172}, {12.953722904783106, -5.496287882876478}},
+      {{1.2453475741358013, 1.8525967311858336}, {6.215141605632761, 11.665911527140215}},
+      {{2.8048113683230684, 2.47653219129313}, {12.91987204254216, 6.7992104764383985}}};
+  const SoccerControllerDef quick =
+      load_soccer_controller_file(SOCCERBIPED_SOURCE_DATA_DIR "/controllers/kick_quick.json");
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  for (const auto& [ball, goal] : starts) {
+    INFO("ball " << ball.transpose() << " goal " << goal.transpose());
+    const ScenarioReport by_default = run_scenario(kick(backend, ball, goal), backends());
+    Scenario s = kick(backend, ball, goal);
+    s.soccer = quick;
+    const ScenarioReport r = run_scenario(s, backends());
+    CHECK_FALSE(r.fell);
+    CHECK(r.success);
+    REQUIRE(r.goal);
+    REQUIRE(r.goal->time);
+    CHECK(*r.goal->time <= 10.0);
+    REQUIRE(by_default.goal);
+    REQUIRE(by_default.goal->time);
+    CHECK(*by_default.goal->time > *r.goal->time + 5.0);
+  }
+}
+
 TEST_CASE("open-field kicks of 5, 10 and 15 m stop within 20% of the commanded distance", "[scenario][soccer]") {
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);
