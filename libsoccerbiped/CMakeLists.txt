@@ -56,6 +56,7 @@ add_library(soccerbiped_core
   src/soccer/aim_window.cpp
   src/soccer/ball_approach.cpp
   src/soccer/ball_prediction.cpp
+  src/soccer/footstep_dribble.cpp
   src/soccer/goal.cpp
   src/soccer/kick_step.cpp
   src/soccer/soccer_controller_loader.cpp

@@ -328,3 +328,40 @@ TEST_CASE("ball-aware FEL learns ball steps and impacts apart and leaves a walk 
   CHECK(learned(f, per_context, 2 * per_context) > 100);
   CHECK(learned(f, 2 * per_context, f.channels()) > 50);
 }
+
+TEST_CASE("the footstep dribble plays the ball with soft touches and keeps it close where taps launch it hard",
+          "[scenario][soccer]") {
+  // A ball 1.5 m ahead, a goal 12 m beyond: the footstep dribble (on the
+  // footstep walk) scores with touches shaped by the swing-touch API; the
+  // walking-swing taps of the default dribble, in the same start, launch the
+  // ball harder (medians 2.3-3.3 m/s on the three engines against 1.8-1.9).
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  const ScenarioReport taps = run_scenario(dribble(backend, {1.5, 0.0}, {13.5, 0.0}), backends());
+  Scenario s = dribble(backend, {1.5, 0.0}, {13.5, 0.0});
+  s.character = human_feet_character();
+  s.controller = capture_point_walk_controller(s.character);
+  s.soccer = load_soccer_controller_file(SOCCERBIPED_SOURCE_DATA_DIR "/controllers/dribble_footstep.json");
+  s.duration = 40.0;
+  const ScenarioReport r = run_scenario(s, backends());
+  CHECK_FALSE(r.fell);
+  REQUIRE(r.goal);
+  CHECK(r.goal->scored);
+  REQUIRE(r.ball);
+  CHECK(r.ball->max_distance_from_com <= 1.4);
+  REQUIRE(r.tap_launches.size() >= 5);
+  // The dribbling touches (the last two are the shot, planned past the goal).
+  std::vector<double> launches;
+  for (std::size_t i = 0; i + 2 < r.tap_launches.size(); ++i) launches.push_back(r.tap_launches[i].ball_speed);
+  for (double v : launches) UNSCOPED_INFO("launch " << v << " m/s");
+  CHECK(*std::max_element(launches.begin(), launches.end()) <= 2.2);
+  CHECK(*std::min_element(launches.begin(), launches.end()) >= 1.2);
+  const auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return 0.5 * (v[(v.size() - 1) / 2] + v[v.size() / 2]);
+  };
+  std::vector<double> tapped;
+  for (const KickRecord& t : taps.tap_launches) tapped.push_back(t.ball_speed);
+  REQUIRE(tapped.size() >= 3);
+  CHECK(median(tapped) > median(launches) + 0.3);
+}

@@ -107,6 +107,11 @@ void validate_scenario(const Scenario& s) {
   if (s.skill == ScenarioSkill::kKick && !s.goal && !s.kick_target_W)
     throw DataError("scenario", "goal", "a kick needs a goal or a target");
   if (!(s.linger >= 0) || !std::isfinite(s.linger)) throw DataError("scenario", "linger", "must be >= 0");
+  // The footstep dribble plans footsteps and swing touches only the footstep walk follows.
+  const bool footstep_walk = s.controller && s.controller->balance == BalanceStrategyKind::kCapturePoint;
+  if (s.skill == ScenarioSkill::kDribble && s.soccer && s.soccer->footstep_dribble.enabled && !footstep_walk)
+    throw DataError(s.soccer->source, "/footstep_dribble/enabled",
+                    "the footstep dribble needs the footstep walk (--balance capture-point)");
 }
 
 }  // namespace soccerbiped

@@ -80,6 +80,37 @@ const Fields<DribbleDef>& dribble_fields() {
   return f;
 }
 
+const Fields<FootstepDribbleDef>& footstep_dribble_fields() {
+  using F = FootstepDribbleDef;
+  using C = Check;
+  static const Fields<F> f{
+      {"enabled", &F::enabled}, {"speed", &F::speed, C::kPositive}, {"entry_steps", &F::entry_steps, C::kAny, 0},
+      {"step_length_range", &F::step_length_range}, {"max_touch_length", &F::max_touch_length, C::kPositive},
+      {"max_length_change", &F::max_length_change, C::kPositive}, {"start_step", &F::start_step, C::kNonNegative},
+      {"step_width", &F::step_width, C::kPositive}, {"width_range", &F::width_range},
+      {"max_width_change", &F::max_width_change, C::kPositive}, {"max_turn", &F::max_turn, C::kNonNegative},
+      {"foot_heel", &F::foot_heel, C::kNonNegative}, {"foot_toe", &F::foot_toe, C::kNonNegative},
+      {"foot_half_width", &F::foot_half_width, C::kNonNegative},
+      {"foot_clearance", &F::foot_clearance, C::kNonNegative},
+      {"contact_offset", &F::contact_offset, C::kPositive}, {"touch_height", &F::touch_height, C::kPositive},
+      {"landing_offset", &F::landing_offset, C::kPositive}, {"landing_follow", &F::landing_follow, C::kNonNegative},
+      {"touch_share", &F::touch_share, C::kUnit}, {"launch_gain", &F::launch_gain, C::kPositive},
+      {"launch_offset", &F::launch_offset}, {"slide_time", &F::slide_time, C::kNonNegative},
+      {"rolling_share", &F::rolling_share, C::kUnit}, {"rolling_offset", &F::rolling_offset},
+      {"toe_speed_range", &F::toe_speed_range}, {"travel_strides", &F::travel_strides, C::kPositive},
+      {"stride_share", &F::stride_share, C::kPositive},
+      {"travel_correction", &F::travel_correction, C::kNonNegative},
+      {"max_direction", &F::max_direction, C::kNonNegative},
+      {"line_behind", &F::line_behind, C::kNonNegative}, {"line_tolerance", &F::line_tolerance, C::kNonNegative}, {"line_growth", &F::line_growth, C::kNonNegative},
+      {"facing_tolerance", &F::facing_tolerance, C::kPositive},
+      {"behind_distance", &F::behind_distance, C::kPositive}, {"side_pass", &F::side_pass, C::kPositive},
+      {"side_pass_switch", &F::side_pass_switch, C::kNonNegative},
+      {"arrive_distance", &F::arrive_distance, C::kPositive}, {"turn_in_place", &F::turn_in_place, C::kPositive},
+      {"spot_turn", &F::spot_turn, C::kNonNegative}, {"spot_length", &F::spot_length, C::kNonNegative},
+      {"shot_distance", &F::shot_distance, C::kNonNegative}, {"shot_extra", &F::shot_extra, C::kNonNegative}};
+  return f;
+}
+
 const Fields<KickDef>& kick_fields() {
   using K = KickDef;
   using C = Check;
@@ -236,6 +267,9 @@ SoccerControllerDef parse_soccer_controller(const std::string& json_text, const 
     if (def.approach.speed > 3.0) a.at("speed").fail(fmt::format("must be <= 3 m/s, got {}", def.approach.speed));
   }
   if (root.has("dribble")) read_fields(root.at("dribble"), dribble_fields(), &def.dribble, missing);
+  // Optional: a skill without it dribbles on the walk's own steps.
+  if (root.has("footstep_dribble"))
+    read_fields(root.at("footstep_dribble"), footstep_dribble_fields(), &def.footstep_dribble, missing);
   if (root.has("kick")) {
     const JsonNode k = root.at("kick");
     read_fields(k, kick_fields(), &def.kick, missing);
@@ -256,6 +290,7 @@ std::string soccer_controller_to_json(const SoccerControllerDef& def) {
                  {"name", def.name},
                  {"approach", write_fields(def.approach, approach_fields())},
                  {"dribble", write_fields(def.dribble, dribble_fields())},
+                 {"footstep_dribble", write_fields(def.footstep_dribble, footstep_dribble_fields())},
                  {"kick", std::move(kick)}};
   return doc.dump(2);
 }

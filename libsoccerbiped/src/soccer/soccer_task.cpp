@@ -29,6 +29,7 @@ SoccerTask::SoccerTask(const CharacterModel& model, SoccerControllerDef def, Soc
       legs_(find_leg_joints(model, "soccer task")),
       approach_ctl_(def_.approach, ball),
       kick_(def_.kick),
+      footsteps_(def_.footstep_dribble, ball),
       step_length_(def_.kick.initial_step_length) {
   for (int b = 0; b < static_cast<int>(model_.bodies.size()); ++b) {
     const FootSide f = model_.bodies[b].foot;
@@ -41,6 +42,13 @@ SoccerTask::SoccerTask(const CharacterModel& model, SoccerControllerDef def, Soc
     // The shank above the foot belongs to the leg too.
     for (const JointDef& j : model_.joints)
       if (j.child == b && model_.bodies[j.parent].foot == FootSide::kNone) leg_bodies_[side].push_back(j.parent);
+  }
+  for (int b = 0; b < static_cast<int>(model_.bodies.size()); ++b) {
+    const FootSide f = model_.bodies[b].foot;
+    // The foot proper: the foot body hanging off a body that is not a foot.
+    for (const JointDef& j : model_.joints)
+      if (f != FootSide::kNone && j.child == b && model_.bodies[j.parent].foot == FootSide::kNone)
+        foot_body_[f == FootSide::kLeft ? 0 : 1] = b;
   }
   for (int side = 0; side < 2; ++side)
     if (toe_body_[side] < 0 && !leg_bodies_[side].empty()) toe_body_[side] = leg_bodies_[side].front();
@@ -71,6 +79,7 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
   // The swing foot's lateral direction: left of the heading the walk steers to.
   const Eigen::Vector2d left(-std::sin(walk.heading_reference), std::cos(walk.heading_reference));
   observe_contact(s, ball, left);
+  if (footstep_dribble()) observe_touch(s, ball, walk);
   update_dribble_phase();
   if (phase_ == TaskPhase::kDone && !done_heading_) done_heading_ = walk.heading_reference;
   return command(s, ball, walk, left);
@@ -96,7 +105,54 @@ void SoccerTask::on_touchdown(const CharacterState& s, const BallState& ball, co
   advance_after_step(ball, walk);
   stride_scale_ = 1.0;
   const double next_step = next_step_length(s, walk);
+  if (footstep_dribble()) {
+    dribble_step_.reset();
+    // The first steps are the walk's own, straight on: a plan entered from a standing start falls.
+    if (!first && phase_ == TaskPhase::kDribble && walk.steps_taken >= def_.footstep_dribble.entry_steps)
+      plan_dribble_step(s, ball, walk);
+    return;
+  }
   if (!first && phase_ != TaskPhase::kDone && phase_ != TaskPhase::kRecover) plan_step(s, ball, walk, next_step);
+}
+
+void SoccerTask::plan_dribble_step(const CharacterState& s, const BallState& ball, const GaitStatus& walk) {
+  DribbleSituation d;
+  d.p_WStance = s.joints[legs_.ankle_of(walk.stance)].anchor_W.head<2>();
+  d.swing = walk.swing;
+  // The stance foot's own yaw frames the step (the walk's heading may lead it in a turn).
+  d.stance_yaw = heading_of(s.bodies[foot_body_[index_of(walk.stance)]].q_WB);
+  d.p_WSwing = s.joints[legs_.ankle_of(walk.swing)].anchor_W.head<2>();
+  if (walk.planned_step_time > 0.0) d.step_time = walk.planned_step_time;
+  d.p_WBall = ball.p_WBl.head<2>();
+  d.v_WBall = ball.v_WBl.head<2>();
+  d.p_WAim = target_W_;
+  const DribbleStep step = footsteps_.plan(d);
+  if (step.kind == DribbleStep::Kind::kApproach && !kicks_.empty() &&
+      (!dribble_step_kind_ || *dribble_step_kind_ != DribbleStep::Kind::kApproach))
+    ++re_approaches_;  // it went round the ball again
+  dribble_step_kind_ = step.kind;
+  dribble_step_ = step;
+  if (!step.touch) return;
+  // A touch is a tap in the report: planned toe speed now, contact when it comes.
+  KickRecord k;
+  k.start_time = s.time;
+  k.strength = step.toe_speed;
+  k.com_speed = s.v_WCom.head<2>().dot(Eigen::Vector2d(std::cos(step.direction), std::sin(step.direction)));
+  k.leg = walk.swing;
+  kicks_.push_back(k);
+  ++taps_;
+}
+
+void SoccerTask::observe_touch(const CharacterState& s, const BallState& ball, const GaitStatus& walk) {
+  if (!dribble_step_ || !dribble_step_->touch || kicks_.empty()) return;
+  KickRecord& k = kicks_.back();
+  if (k.contact_time || !leg_touches_ball(s, walk.swing)) return;
+  const BodyState& toe = s.bodies[toe_body_[index_of(walk.swing)]];
+  k.contact_time = s.time;
+  k.foot_speed = toe.v_WB.norm();
+  k.contact_p_W = ball.p_WBl;
+  k.toe_yaw = heading_of(toe.q_WB);
+  k.toe_motion_direction = std::atan2(toe.v_WB.y(), toe.v_WB.x());
 }
 
 void SoccerTask::advance_after_step(const BallState& ball, const GaitStatus& walk) {
@@ -237,6 +293,11 @@ void SoccerTask::observe_contact(const CharacterState& s, const BallState& ball,
 void SoccerTask::update_dribble_phase() {
   if (skill_ != SoccerSkill::kDribble || phase_ == TaskPhase::kDone) return;
   const bool close = approach_.aligned && approach_.distance < def_.dribble.lost_distance;
+  // The footstep plan approaches the ball too (it steps round it).
+  if (footstep_dribble()) {
+    phase_ = TaskPhase::kDribble;
+    return;
+  }
   if (phase_ == TaskPhase::kApproach && close) phase_ = TaskPhase::kDribble;
   if (phase_ == TaskPhase::kDribble && !close) {
     phase_ = TaskPhase::kApproach;
@@ -269,6 +330,17 @@ WalkCommand SoccerTask::command(const CharacterState& s, const BallState& ball, 
     }
     case TaskPhase::kDribble:
       c.speed = def_.dribble.speed;
+      if (footstep_dribble()) {
+        c.speed = def_.footstep_dribble.speed;
+        c.lateral_speed = 0.0;
+        c.heading = walk.heading_reference;
+        if (!dribble_step_) break;
+        c.heading = dribble_step_->footstep.yaw;
+        c.footstep_W = dribble_step_->footstep;
+        c.swing_touch = dribble_step_->touch;
+        c.ball_step = dribble_step_->touch.has_value();
+        break;
+      }
       [[fallthrough]];
     case TaskPhase::kApproach:
       if (skill_ == SoccerSkill::kKick && approach_.distance < def_.kick.slow_distance)

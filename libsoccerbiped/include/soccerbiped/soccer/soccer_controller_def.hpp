@@ -98,6 +98,68 @@ struct DribbleDef {
   double finish_distance = 0.0;
 };
 
+/// The dribble on the footstep walk (`--balance capture-point`): at every
+/// touch-down the next footstep is planned from the ball. A swing foot that can
+/// reach it meets it with the toe at a chosen speed along the ball → aim line
+/// (WalkCommand::swing_touch) and lands just behind where the ball was; a
+/// foot that cannot puts the other one in reach for the next step.
+/// Geometry for the human-feet character; lengths in m, speeds in m/s.
+struct FootstepDribbleDef {
+  bool enabled = false;            ///< off: the dribble's taps (DribbleDef) on the walk's own steps
+  double speed = 0.7;              ///< walking speed while dribbling [m/s]
+  int entry_steps = 2;             ///< the walk's own steps, straight on, before the first planned one
+  /// The steps stay where the footstep walk is measured to land them: forward
+  /// (stance ankle to landing, in the step's frame) within step_length_range,
+  /// up to max_touch_length for a touch, changing by at most
+  /// max_length_change a step (from about standing: up to start_step);
+  /// sideways within width_range, changing by at most max_width_change [m].
+  Eigen::Vector2d step_length_range{0.2, 0.45};
+  double max_touch_length = 0.5, max_length_change = 0.08, start_step = 0.3;
+  double step_width = 0.2;         ///< the lane spacing of the feet [m]
+  Eigen::Vector2d width_range{0.12, 0.3};
+  double max_width_change = 0.05;
+  double max_turn = 0.15;          ///< the landing foot turns at most this a step while walking [rad]
+  /// The sole from the ankle (heel behind, toe ahead, half width) and the
+  /// clearance a landing that does not play the ball keeps from it [m].
+  double foot_heel = 0.11, foot_toe = 0.23, foot_half_width = 0.06, foot_clearance = 0.04;
+  /// At contact the toe body's centre is this far behind the ball's centre,
+  /// at touch_height: the front of the toe meets the ball at its equator.
+  double contact_offset = 0.145;
+  double touch_height = 0.105;
+  /// The swing ankle lands landing_offset − landing_follow·v_toe behind the
+  /// ball's centre at contact (the foot moves on after the touch) [m], [s].
+  double landing_offset = 0.34, landing_follow = 0.108;
+  /// When the toe meets the ball, as a share of the planned step time.
+  double touch_share = 0.55;
+  /// The touch's launch law (measured): the ball leaves at launch_gain·v_toe +
+  /// launch_offset, slides with backspin for slide_time [s], then rolls at
+  /// rolling_share·launch + rolling_offset.
+  double launch_gain = 1.23, launch_offset = -0.04;
+  double slide_time = 0.25, rolling_share = 0.49, rolling_offset = -0.05;
+  Eigen::Vector2d toe_speed_range{0.6, 1.8};
+  /// How far a touch sends the ball: travel_strides strides of two steps of
+  /// stride_share of the longest step, less travel_correction times how much
+  /// farther than that the touching foot has to reach [m].
+  double travel_strides = 1.0, stride_share = 0.9, travel_correction = 0.5;
+  /// The touch's direction stays within this of the stance foot's yaw [rad].
+  double max_direction = 0.4;
+  /// Behind the ball by line_behind or more and on its line (|cross| <
+  /// line_tolerance + line_growth·(distance behind) [m]), facing within
+  /// facing_tolerance of the aim [rad]: the steps line a foot up with it.
+  double line_behind = 0.4, line_tolerance = 0.35, line_growth = 0.3, facing_tolerance = 0.7;
+  /// Otherwise it walks straight to behind_distance behind the ball on its
+  /// line — first to side_pass aside of that, on its side, while it is less
+  /// than behind_distance − side_pass_switch behind the ball — arriving
+  /// within arrive_distance [m]. Off the way by more than turn_in_place
+  /// [rad] it stops and turns on the spot, spot_turn a step once its steps
+  /// are at most spot_length long (the footstep walk turns on the spot, not
+  /// tighter than ~2 m while walking) [rad], [m].
+  double behind_distance = 1.0, side_pass = 0.8, side_pass_switch = 0.3, arrive_distance = 0.3;
+  double turn_in_place = 0.5, spot_turn = 0.39, spot_length = 0.05;
+  /// Within shot_distance of the aim point a touch sends the ball past it by shot_extra [m].
+  double shot_distance = 3.0, shot_extra = 1.5;
+};
+
 /// Which leg kicks: a fixed one, or the one about to swing with the ball in its lane.
 enum class KickLeg { kLeft, kRight, kAuto };
 
@@ -178,6 +240,7 @@ struct SoccerControllerDef {
   std::string source;              ///< file the definition came from (for messages)
   ApproachDef approach;
   DribbleDef dribble;
+  FootstepDribbleDef footstep_dribble;
   KickDef kick;
 };
 

@@ -13,6 +13,7 @@
 #include "soccerbiped/soccer/aim_window.hpp"
 #include "soccerbiped/model/ball.hpp"
 #include "soccerbiped/soccer/ball_approach.hpp"
+#include "soccerbiped/soccer/footstep_dribble.hpp"
 #include "soccerbiped/model/character_model.hpp"
 #include "soccerbiped/model/character_state.hpp"
 #include "soccerbiped/soccer/kick_record.hpp"
@@ -81,6 +82,9 @@ class SoccerTask {
   double stride_scale_for(double ahead, double next_step, Side swing, const CharacterState& s) const;
   void observe_contact(const CharacterState& s, const BallState& ball, const Eigen::Vector2d& left);
   void update_dribble_phase();
+  bool footstep_dribble() const { return skill_ == SoccerSkill::kDribble && def_.footstep_dribble.enabled; }
+  void plan_dribble_step(const CharacterState& s, const BallState& ball, const GaitStatus& walk);
+  void observe_touch(const CharacterState& s, const BallState& ball, const GaitStatus& walk);
   WalkCommand command(const CharacterState& s, const BallState& ball, const GaitStatus& walk,
                       const Eigen::Vector2d& left) const;
   SwingAdjust walking_swing(const CharacterState& s, const BallState& ball, const GaitStatus& walk,
@@ -99,10 +103,14 @@ class SoccerTask {
   LegJoints legs_;
   BallApproach approach_ctl_;
   KickStep kick_;
+  FootstepDribble footsteps_;
+  std::optional<DribbleStep> dribble_step_;  ///< this step's plan (footstep dribble)
+  std::optional<DribbleStep::Kind> dribble_step_kind_;
   ApproachOutput approach_;
   TaskPhase phase_ = TaskPhase::kApproach;
   std::array<std::vector<int>, 2> leg_bodies_;  ///< shank, foot, toes by side
   std::array<int, 2> toe_body_{-1, -1};
+  std::array<int, 2> foot_body_{0, 0};  ///< the foot proper (below the ankle) by side
   int last_steps_ = -1;
   double stride_scale_ = 1.0;      ///< duration scale of this step (kick: stride adjustment)
   double step_length_ = 0.45;      ///< running estimate of one step's length [m] (KickDef::initial_step_length)

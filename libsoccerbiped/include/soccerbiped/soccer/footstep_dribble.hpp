@@ -1,0 +1,90 @@
+#pragma once
+/// @file
+/// The dribble planned in footsteps (FootstepDribbleDef): at a touch-down,
+/// the step about to swing is planned from the ball.
+///
+///   d̂ = unit(aim − ball), turned at most max_direction from the heading
+///   touch:  toe passes ball − contact_offset·d̂ at v_toe·d̂, lands at
+///           ball − (landing_offset − landing_follow·v_toe)·d̂
+///   v_toe:  the toe speed whose launch law sends the ball `travel` [m]
+///   else, behind the ball on its line: a step that puts the other foot in
+///           reach of the ball next step
+///   else:   a step toward a point behind the ball (round it if need be)
+///
+/// Every step stays within what the footstep walk is measured to land: its
+/// length and width near the last step's, its turn bounded. Everything is in
+/// the world frame W; a step is framed by the stance foot's yaw turned half
+/// the step's turn, where the bounds hold.
+
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "soccerbiped/control/side.hpp"
+#include "soccerbiped/control/walk_command.hpp"
+#include "soccerbiped/model/ball.hpp"
+#include "soccerbiped/soccer/soccer_controller_def.hpp"
+
+namespace soccerbiped {
+
+/// What the walker knows at a touch-down.
+struct DribbleSituation {
+  Eigen::Vector2d p_WStance = Eigen::Vector2d::Zero();  ///< the new stance ankle [m], W
+  Eigen::Vector2d p_WSwing = Eigen::Vector2d::Zero();   ///< the swing ankle, where the last step began [m], W
+  Side swing = Side::kRight;                            ///< the foot about to swing
+  double stance_yaw = 0.0;                              ///< the stance foot's heading [rad]
+  double step_time = 0.5;                               ///< the coming step's expected duration [s]
+  Eigen::Vector2d p_WBall = Eigen::Vector2d::Zero();    ///< [m], W
+  Eigen::Vector2d v_WBall = Eigen::Vector2d::Zero();    ///< [m/s], W
+  Eigen::Vector2d p_WAim = Eigen::Vector2d::Zero();     ///< where the ball should go [m], W
+};
+
+/// The step planned for it.
+struct DribbleStep {
+  enum class Kind { kTouch, kLineUp, kApproach };
+  Kind kind = Kind::kApproach;
+  FootstepTarget footstep;          ///< where the swing ankle lands
+  std::optional<SwingTouch> touch;  ///< the toe's pass through the ball, if this step plays it
+  double toe_speed = 0.0;           ///< commanded toe speed of the touch [m/s] (0: no touch)
+  double direction = 0.0;           ///< the heading the ball is played along [rad]
+};
+
+class FootstepDribble {
+ public:
+  FootstepDribble(const FootstepDribbleDef& def, const BallParams& ball) : def_(def), ball_(ball) {}
+
+  DribbleStep plan(const DribbleSituation& s) const;
+
+  /// Ball travel from a touch at toe speed `v_toe` to rest, by the launch law [m].
+  double travel_for_toe_speed(double v_toe) const;
+  /// The toe speed (within toe_speed_range) whose touch sends the ball `travel` [m].
+  double toe_speed_for_travel(double travel) const;
+
+ private:
+  /// A step's bounds: forward [least, most] and outward [least, most] [m].
+  struct Bounds {
+    Eigen::Vector2d forward, outward;
+    double last_length = 0.0;  ///< the step that just ended, forward [m]
+  };
+  Bounds bounds(const DribbleSituation& s, double max_forward) const;
+  /// The landing nearest `p_WWanted` within `b`, in the frame of the stance yaw plus half of `turn`.
+  Eigen::Vector2d within(const Eigen::Vector2d& p_WWanted, const DribbleSituation& s, double turn,
+                         const Bounds& b) const;
+  bool inside(const Eigen::Vector2d& p_W, const DribbleSituation& s, double turn, const Bounds& b) const;
+  /// A turn toward `heading` [rad], at most max_turn.
+  double turn_toward(double heading, const DribbleSituation& s) const;
+  /// Whether the sole with its ankle at `p_WAnkle`, turned `yaw`, comes within foot_clearance of the ball.
+  bool sole_hits(const Eigen::Vector2d& p_WAnkle, double yaw, const Eigen::Vector2d& p_WBall) const;
+  /// The landing moved back along the foot (or, when the step cannot be that
+  /// short, aside) until the sole keeps clear of the ball.
+  Eigen::Vector2d clear_of_ball(const Eigen::Vector2d& p_WLanding, double yaw, const Eigen::Vector2d& p_WBall,
+                                const DribbleSituation& s, const Bounds& b) const;
+  void touch(const Eigen::Vector2d& p_WBall, double direction, double v_toe, DribbleStep* out) const;
+  void line_up(const DribbleSituation& s, double aim, double behind, DribbleStep* out) const;
+  void approach(const DribbleSituation& s, const Eigen::Vector2d& p_WBall, double aim, DribbleStep* out) const;
+
+  FootstepDribbleDef def_;
+  BallParams ball_;
+};
+
+}  // namespace soccerbiped

@@ -1,0 +1,227 @@
+#include "soccerbiped/soccer/footstep_dribble.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "soccerbiped/model/heading.hpp"
+#include "soccerbiped/soccer/ball_prediction.hpp"
+
+namespace soccerbiped {
+namespace {
+
+Eigen::Vector2d unit(double heading) { return {std::cos(heading), std::sin(heading)}; }
+Eigen::Vector2d left_of(double heading) { return {-std::sin(heading), std::cos(heading)}; }
+double side_sign(Side swing) { return swing == Side::kLeft ? 1.0 : -1.0; }
+
+}  // namespace
+
+double FootstepDribble::travel_for_toe_speed(double v_toe) const {
+  const double launch = std::max(0.0, def_.launch_gain * v_toe + def_.launch_offset);
+  const double rolling = std::max(0.0, def_.rolling_share * launch + def_.rolling_offset);
+  // Sliding with backspin, the ball slows about linearly to its rolling speed.
+  const double sliding = 0.5 * (launch + rolling) * def_.slide_time;
+  return sliding + rolling_stop_distance(rolling, ball_);
+}
+
+double FootstepDribble::toe_speed_for_travel(double travel) const {
+  // The law rises with the toe speed: bisect within the range.
+  double lo = def_.toe_speed_range.x(), hi = def_.toe_speed_range.y();
+  if (travel <= travel_for_toe_speed(lo)) return lo;
+  if (travel >= travel_for_toe_speed(hi)) return hi;
+  for (int i = 0; i < 40; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (travel_for_toe_speed(mid) < travel ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+double FootstepDribble::turn_toward(double heading, const DribbleSituation& s) const {
+  return std::clamp(wrap_angle(heading - s.stance_yaw), -def_.max_turn, def_.max_turn);
+}
+
+FootstepDribble::Bounds FootstepDribble::bounds(const DribbleSituation& s, double max_forward) const {
+  // The last step, in the stance foot's frame: the walk cannot stop, speed
+  // up or change its width much within one step.
+  const Eigen::Vector2d last = s.p_WStance - s.p_WSwing;
+  const double length = last.dot(unit(s.stance_yaw));
+  const double width = std::abs(last.dot(left_of(s.stance_yaw)));
+  Bounds b;
+  b.last_length = length;
+  const double lo = std::max(def_.step_length_range.x(), length - def_.max_length_change);
+  const double hi = std::min(max_forward, std::max(def_.start_step, length + def_.max_length_change));
+  b.forward = {std::min(lo, hi), hi};
+  const double w_lo = std::max(def_.width_range.x(), width - def_.max_width_change);
+  const double w_hi = std::min(def_.width_range.y(), width + def_.max_width_change);
+  b.outward = {std::min(w_lo, w_hi), std::max(w_lo, w_hi)};
+  return b;
+}
+
+bool FootstepDribble::inside(const Eigen::Vector2d& p_W, const DribbleSituation& s, double turn,
+                             const Bounds& b) const {
+  const double frame = s.stance_yaw + 0.5 * turn;
+  const Eigen::Vector2d rel = p_W - s.p_WStance;
+  const double forward = rel.dot(unit(frame));
+  const double outward = side_sign(s.swing) * rel.dot(left_of(frame));
+  return forward >= b.forward.x() && forward <= b.forward.y() && outward >= b.outward.x() &&
+         outward <= b.outward.y();
+}
+
+Eigen::Vector2d FootstepDribble::within(const Eigen::Vector2d& p_WWanted, const DribbleSituation& s, double turn,
+                                        const Bounds& b) const {
+  const double frame = s.stance_yaw + 0.5 * turn;
+  const Eigen::Vector2d rel = p_WWanted - s.p_WStance;
+  const double sign = side_sign(s.swing);
+  const double forward = std::clamp(rel.dot(unit(frame)), b.forward.x(), b.forward.y());
+  const double outward = std::clamp(sign * rel.dot(left_of(frame)), b.outward.x(), b.outward.y());
+  return s.p_WStance + forward * unit(frame) + sign * outward * left_of(frame);
+}
+
+bool FootstepDribble::sole_hits(const Eigen::Vector2d& p_WAnkle, double yaw, const Eigen::Vector2d& p_WBall) const {
+  const Eigen::Vector2d rel = p_WBall - p_WAnkle;
+  const double along = rel.dot(unit(yaw));
+  const double across = std::abs(rel.dot(left_of(yaw)));
+  const double reach = ball_.radius + def_.foot_clearance;
+  return across <= def_.foot_half_width + reach && along >= -def_.foot_heel - reach &&
+         along <= def_.foot_toe + reach;
+}
+
+Eigen::Vector2d FootstepDribble::clear_of_ball(const Eigen::Vector2d& p_WLanding, double yaw,
+                                               const Eigen::Vector2d& p_WBall, const DribbleSituation& s,
+                                               const Bounds& b) const {
+  // The sole, heel to toe along the foot and its half width across, kept
+  // clear of the ball by a margin, where it lands and on its way there (the
+  // swing ankle runs about straight from where it starts).
+  constexpr int kSamples = 10;
+  std::optional<Eigen::Vector2d> first_hit;
+  for (int i = 1; i <= kSamples && !first_hit; ++i) {
+    const Eigen::Vector2d p = s.p_WSwing + (p_WLanding - s.p_WSwing) * (static_cast<double>(i) / kSamples);
+    if (sole_hits(p, yaw, p_WBall)) first_hit = p;
+  }
+  if (!first_hit) return p_WLanding;
+  // Land short of the ball if the step may be that short...
+  const Eigen::Vector2d f = unit(yaw);
+  const double reach = ball_.radius + def_.foot_clearance;
+  const Eigen::Vector2d back = p_WBall - (def_.foot_toe + reach) * f - ((p_WBall - p_WLanding).dot(left_of(yaw))) * left_of(yaw);
+  const bool back_clear = (back - s.p_WStance).dot(unit(s.stance_yaw)) >= b.forward.x() &&
+                          (p_WBall - back).dot(f) > 0.0;
+  if (back_clear) return back;
+  // ...else one lane aside of the ball, away from it.
+  const Eigen::Vector2d rel = p_WBall - p_WLanding;
+  const double across = std::abs(rel.dot(left_of(yaw)));
+  const double away = rel.dot(left_of(yaw)) > 0.0 ? -1.0 : 1.0;
+  return p_WLanding + away * std::max(0.0, def_.foot_half_width + reach - across) * left_of(yaw);
+}
+
+void FootstepDribble::touch(const Eigen::Vector2d& p_WBall, double direction, double v_toe, DribbleStep* out) const {
+  const Eigen::Vector2d d = unit(direction);
+  const Eigen::Vector2d p = p_WBall - def_.contact_offset * d;
+  SwingTouch t;
+  t.p_W = Eigen::Vector3d(p.x(), p.y(), def_.touch_height);
+  t.v_W = Eigen::Vector3d(v_toe * d.x(), v_toe * d.y(), 0.0);
+  out->kind = DribbleStep::Kind::kTouch;
+  out->touch = t;
+  out->toe_speed = v_toe;
+  out->direction = direction;
+}
+
+void FootstepDribble::line_up(const DribbleSituation& s, double aim, double behind, DribbleStep* out) const {
+  // The ball foot is the one on the ball's side; it plays the ball from its
+  // lane, the other foot steps one lane beside. Along the line the steps
+  // left to the touch share the way evenly: k of them, odd when the ball
+  // foot swings now, even when the other does.
+  const double turn = turn_toward(aim, s);
+  const double frame = s.stance_yaw + 0.5 * turn;
+  const Eigen::Vector2d p_WBallNext =
+      predict_rolling_ball(s.p_WBall, s.v_WBall, ball_, (1.0 + def_.touch_share) * s.step_time);
+  const Eigen::Vector2d rel = p_WBallNext - behind * unit(aim) - s.p_WStance;
+  const double to_touch = rel.dot(unit(frame));
+  const double ball_lane = rel.dot(left_of(frame));
+  const double sign = side_sign(s.swing);
+  const bool ball_foot_swings = sign * ball_lane > 0.5 * def_.step_width;
+  int k = ball_foot_swings ? 3 : 2;
+  while (to_touch / k > def_.step_length_range.y()) k += 2;
+  const double lateral = ball_foot_swings ? ball_lane : ball_lane + sign * def_.step_width;
+  const Bounds b = bounds(s, def_.step_length_range.y());
+  out->kind = DribbleStep::Kind::kLineUp;
+  out->footstep.yaw = s.stance_yaw + turn;
+  const Eigen::Vector2d wanted = s.p_WStance + (to_touch / k) * unit(frame) + lateral * left_of(frame);
+  out->footstep.p_W = clear_of_ball(within(wanted, s, turn, b), out->footstep.yaw, p_WBallNext, s, b);
+}
+
+void FootstepDribble::approach(const DribbleSituation& s, const Eigen::Vector2d& p_WBall, double aim,
+                               DribbleStep* out) const {
+  // Straight to a point behind the ball on its line, or, level with the ball
+  // or ahead of it, first to one beside it on the walker's side. Far off the
+  // way to go, the walker stops and turns on the spot (the footstep walk
+  // turns no tighter than ~2 m while walking).
+  const Eigen::Vector2d rel = s.p_WStance - p_WBall;
+  const double along = rel.dot(unit(aim)), cross = rel.dot(left_of(aim));
+  Eigen::Vector2d p_WGoal = p_WBall - def_.behind_distance * unit(aim);
+  if (along > -def_.behind_distance + def_.side_pass_switch)
+    p_WGoal += (cross >= 0.0 ? 1.0 : -1.0) * def_.side_pass * left_of(aim);
+  const Eigen::Vector2d to_goal = p_WGoal - s.p_WStance;
+  const double distance = to_goal.norm();
+  const double face = distance > def_.arrive_distance ? std::atan2(to_goal.y(), to_goal.x()) : aim;
+  const double error = wrap_angle(face - s.stance_yaw);
+  const Bounds b = bounds(s, def_.step_length_range.y());
+  // Stop to turn, or walk on (slower near the point).
+  const bool stop = std::abs(error) > def_.turn_in_place;
+  const double wanted_length = stop ? 0.0 : std::min(def_.step_length_range.y(), 0.5 * distance);
+  const double length = std::clamp(wanted_length, b.forward.x(), b.forward.y());
+  const bool on_spot = length <= def_.spot_length;
+  const double max_turn = on_spot ? def_.spot_turn : def_.max_turn;
+  const double turn = std::clamp(error, -max_turn, max_turn);
+  const double frame = s.stance_yaw + 0.5 * turn;
+  out->kind = DribbleStep::Kind::kApproach;
+  out->footstep.yaw = s.stance_yaw + turn;
+  const Eigen::Vector2d p_WLanding =
+      s.p_WStance + length * unit(frame) + side_sign(s.swing) * def_.step_width * left_of(frame);
+  out->footstep.p_W = clear_of_ball(p_WLanding, out->footstep.yaw, p_WBall, s, b);
+}
+
+DribbleStep FootstepDribble::plan(const DribbleSituation& s) const {
+  DribbleStep out;
+  const double t_touch = def_.touch_share * s.step_time;
+  const Eigen::Vector2d p_WBallAtTouch = predict_rolling_ball(s.p_WBall, s.v_WBall, ball_, t_touch);
+  const Eigen::Vector2d to_aim = s.p_WAim - p_WBallAtTouch;
+  const double aim = std::atan2(to_aim.y(), to_aim.x());
+  const double off_aim = wrap_angle(aim - s.stance_yaw);
+
+  // How hard a touch would be: a stride's worth, or past the aim point near it (the shot).
+  const double stride = def_.step_length_range.y() * def_.stride_share;
+  const double travel = to_aim.norm() < def_.shot_distance ? to_aim.norm() + def_.shot_extra
+                                                           : def_.travel_strides * 2.0 * stride;
+  const double nominal_behind = def_.landing_offset - def_.landing_follow * toe_speed_for_travel(travel);
+
+  // 1. This foot reaches the ball: play it toward the aim (as far as the foot can turn).
+  if (std::abs(off_aim) <= def_.max_direction + def_.max_turn) {
+    const double direction = s.stance_yaw + std::clamp(off_aim, -def_.max_direction, def_.max_direction);
+    const double turn = turn_toward(direction, s);
+    // A ball that lies farther than a step gets a softer touch.
+    const double reach = (p_WBallAtTouch - nominal_behind * unit(direction) - s.p_WStance).dot(unit(s.stance_yaw));
+    const double v_toe = toe_speed_for_travel(std::max(0.0, travel - def_.travel_correction * (reach - stride)));
+    const double behind = def_.landing_offset - def_.landing_follow * v_toe;
+    const Eigen::Vector2d p_WLanding = p_WBallAtTouch - behind * unit(direction);
+    if (inside(p_WLanding, s, turn, bounds(s, def_.max_touch_length))) {
+      touch(p_WBallAtTouch, direction, v_toe, &out);
+      out.footstep.p_W = p_WLanding;
+      out.footstep.yaw = s.stance_yaw + turn;
+      return out;
+    }
+  }
+  // 2. Behind the ball on its line, facing its way: line a foot up with it.
+  const Eigen::Vector2d rel = s.p_WStance - p_WBallAtTouch;
+  const double along = rel.dot(unit(aim)), cross = rel.dot(left_of(aim));
+  if (along < -def_.line_behind && std::abs(cross) < def_.line_tolerance + def_.line_growth * -along &&
+      std::abs(off_aim) < def_.facing_tolerance) {
+    line_up(s, aim, nominal_behind, &out);
+    return out;
+  }
+  // 3. Otherwise go behind it (to where a rolling ball will be met).
+  const Intercept meet = intercept_rolling_ball(s.p_WBall, s.v_WBall, ball_, s.p_WStance, 0.6);
+  approach(s, meet.p_W, aim, &out);
+  return out;
+}
+
+}  // namespace soccerbiped

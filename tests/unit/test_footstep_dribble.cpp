@@ -1,0 +1,156 @@
+// The dribble planned in footsteps (FootstepDribble): the launch law and its
+// inverse, and where each kind of step lands relative to the ball.
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "soccerbiped/model/heading.hpp"
+#include "soccerbiped/soccer/footstep_dribble.hpp"
+#include "soccerbiped/soccer/soccer_controller_loader.hpp"
+
+using namespace soccerbiped;
+
+namespace {
+
+FootstepDribbleDef shipped() {
+  return load_soccer_controller_file(SOCCERBIPED_SOURCE_DATA_DIR "/controllers/dribble_footstep.json")
+      .footstep_dribble;
+}
+
+// Walking along +x at 0.35 m a step: the right foot (stance) at the origin,
+// the left one swinging from 0.35 m behind it, 0.2 m to its left.
+DribbleSituation walking(const Eigen::Vector2d& ball) {
+  DribbleSituation s;
+  s.p_WStance = Eigen::Vector2d(0.0, 0.0);
+  s.p_WSwing = Eigen::Vector2d(-0.35, 0.2);
+  s.swing = Side::kLeft;
+  s.stance_yaw = 0.0;
+  s.step_time = 0.5;
+  s.p_WBall = ball;
+  s.p_WAim = Eigen::Vector2d(20.0, 0.2);
+  return s;
+}
+
+Eigen::Vector2d in_stance_frame(const DribbleSituation& s, const Eigen::Vector2d& p_W) { return p_W - s.p_WStance; }
+
+}  // namespace
+
+TEST_CASE("footstep dribble: the launch law rises with the toe speed and its inverse finds the speed") {
+  const FootstepDribbleDef def = shipped();
+  REQUIRE(def.enabled);
+  const FootstepDribble plan(def, BallParams{});
+  // The spike's figure: a toe at 1.2 m/s rolled the ball ~0.68 m.
+  CHECK(plan.travel_for_toe_speed(1.2) == Approx(0.68).margin(0.1));
+  double last = 0.0;
+  for (double v = def.toe_speed_range.x(); v <= def.toe_speed_range.y(); v += 0.1) {
+    const double d = plan.travel_for_toe_speed(v);
+    CHECK(d > last);
+    last = d;
+    CHECK(plan.toe_speed_for_travel(d) == Approx(v).margin(1e-6));
+  }
+  // Out of reach either way: the ends of the range.
+  CHECK(plan.toe_speed_for_travel(0.01) == Approx(def.toe_speed_range.x()));
+  CHECK(plan.toe_speed_for_travel(100.0) == Approx(def.toe_speed_range.y()));
+}
+
+TEST_CASE("footstep dribble: a ball in the swing foot's reach is touched toward the aim, the foot landing behind it") {
+  const FootstepDribbleDef def = shipped();
+  const FootstepDribble planner(def, BallParams{});
+  const DribbleSituation s = walking({0.55, 0.2});
+  const DribbleStep step = planner.plan(s);
+  REQUIRE(step.kind == DribbleStep::Kind::kTouch);
+  REQUIRE(step.touch);
+  const Eigen::Vector2d aim_dir = (s.p_WAim - s.p_WBall).normalized();
+  // The toe meets the ball's back at its equator, moving along the aim at the planned speed.
+  const Eigen::Vector2d contact = s.p_WBall - def.contact_offset * aim_dir;
+  CHECK((step.touch->p_W.head<2>() - contact).norm() < 1e-9);
+  CHECK(step.touch->p_W.z() == Approx(def.touch_height));
+  CHECK(step.touch->v_W.head<2>().norm() == Approx(step.toe_speed));
+  CHECK(step.touch->v_W.head<2>().normalized().dot(aim_dir) == Approx(1.0));
+  CHECK(step.toe_speed >= def.toe_speed_range.x());
+  CHECK(step.toe_speed <= def.toe_speed_range.y());
+  // It lands behind the ball, in its lane, a step of the walk's bounds away.
+  const Eigen::Vector2d landing = in_stance_frame(s, step.footstep.p_W);
+  CHECK(landing.x() < s.p_WBall.x());
+  CHECK(landing.x() <= def.max_touch_length);
+  CHECK(std::abs(step.footstep.p_W.y() - s.p_WBall.y()) < 0.01);
+}
+
+TEST_CASE("footstep dribble: a ball out of reach is lined up, every step within the walk's bounds") {
+  const FootstepDribbleDef def = shipped();
+  const FootstepDribble planner(def, BallParams{});
+  for (double ahead : {1.2, 2.0, 3.0}) {
+    INFO("ball " << ahead << " m ahead");
+    const DribbleSituation s = walking({ahead, 0.2});
+    const DribbleStep step = planner.plan(s);
+    CHECK(step.kind == DribbleStep::Kind::kLineUp);
+    CHECK_FALSE(step.touch);
+    const Eigen::Vector2d landing = in_stance_frame(s, step.footstep.p_W);
+    // The last step was 0.35 m: this one within max_length_change of it, and as wide as allowed.
+    CHECK(landing.x() >= 0.35 - def.max_length_change - 1e-9);
+    CHECK(landing.x() <= 0.35 + def.max_length_change + 1e-9);
+    CHECK(landing.y() >= def.width_range.x() - 1e-9);
+    CHECK(landing.y() <= def.width_range.y() + 1e-9);
+    CHECK(std::abs(wrap_angle(step.footstep.yaw - s.stance_yaw)) <= def.max_turn + 1e-9);
+  }
+}
+
+TEST_CASE("footstep dribble: a ball behind the walker is approached, and no landing puts the sole on it") {
+  const FootstepDribbleDef def = shipped();
+  const FootstepDribble planner(def, BallParams{});
+  const BallParams ball;
+  for (const Eigen::Vector2d& b : {Eigen::Vector2d(-1.0, 0.5), Eigen::Vector2d(0.3, -0.05), Eigen::Vector2d(0.2, 0.3)}) {
+    INFO("ball at " << b.transpose());
+    const DribbleSituation s = walking(b);
+    const DribbleStep step = planner.plan(s);
+    CHECK(step.kind != DribbleStep::Kind::kTouch);
+    // The sole (heel to toe, half width) keeps the clearance from the ball.
+    const Eigen::Vector2d rel = b - step.footstep.p_W;
+    const Eigen::Vector2d f(std::cos(step.footstep.yaw), std::sin(step.footstep.yaw));
+    const Eigen::Vector2d l(-f.y(), f.x());
+    const double reach = ball.radius + def.foot_clearance - 1e-9;
+    const bool over_sole = std::abs(rel.dot(l)) < def.foot_half_width + reach && rel.dot(f) > -def.foot_heel - reach &&
+                           rel.dot(f) < def.foot_toe + reach;
+    CHECK_FALSE(over_sole);
+  }
+}
+
+TEST_CASE("footstep dribble: far off the way to go, the walker stops before it turns on the spot") {
+  const FootstepDribbleDef def = shipped();
+  const FootstepDribble planner(def, BallParams{});
+  // Ball and goal behind: the way back is 180 degrees off.
+  DribbleSituation s = walking({-3.0, 0.0});
+  s.p_WAim = Eigen::Vector2d(-20.0, 0.0);
+  const DribbleStep walking_on = planner.plan(s);
+  CHECK(walking_on.kind == DribbleStep::Kind::kApproach);
+  // Still walking 0.35 m steps: slow down first, turning only as much as a walking step may.
+  const double half_turn = 0.5 * walking_on.footstep.yaw;  // the step's frame
+  const Eigen::Vector2d forward(std::cos(half_turn), std::sin(half_turn));
+  CHECK(in_stance_frame(s, walking_on.footstep.p_W).dot(forward) == Approx(0.35 - def.max_length_change));
+  CHECK(std::abs(wrap_angle(walking_on.footstep.yaw)) <= def.max_turn + 1e-9);
+  // Stopped (the last step 0 m long): a turn on the spot.
+  s.p_WSwing = Eigen::Vector2d(0.0, 0.2);
+  const DribbleStep turning = planner.plan(s);
+  CHECK(std::abs(in_stance_frame(s, turning.footstep.p_W).x()) <= def.spot_length + 1e-9);
+  CHECK(std::abs(wrap_angle(turning.footstep.yaw)) == Approx(def.spot_turn));
+}
+
+TEST_CASE("footstep dribble: the skill file names every field, and bad values are refused with their path") {
+  std::vector<std::string> missing;
+  const std::string path = SOCCERBIPED_SOURCE_DATA_DIR "/controllers/dribble_footstep.json";
+  load_soccer_controller_file(path);
+  parse_soccer_controller(R"({"schema": "soccerbiped.soccer/1", "footstep_dribble": {"enabled": true}})", "mine.json",
+                          &missing);
+  CHECK(std::find(missing.begin(), missing.end(), "/footstep_dribble/touch_share") != missing.end());
+  CHECK_THROWS_WITH(
+      parse_soccer_controller(R"({"schema": "soccerbiped.soccer/1", "footstep_dribble": {"touch_share": 2}})", "mine.json"),
+      Catch::Contains("mine.json") && Catch::Contains("/footstep_dribble/touch_share"));
+  CHECK_THROWS_WITH(parse_soccer_controller(
+                        R"({"schema": "soccerbiped.soccer/1", "footstep_dribble": {"toe_speed_range": [1.8, 0.6]}})",
+                        "mine.json"),
+                    Catch::Contains("/footstep_dribble/toe_speed_range"));
+}
