@@ -84,6 +84,7 @@ json task_json(const ScenarioReport& r) {
     launches.push_back({{"time", t.contact_time.value_or(0.0)},
                         {"com_speed", t.com_speed},
                         {"strength", t.strength},
+                        {"foot_speed", t.foot_speed},
                         {"ball_speed", t.ball_speed},
                         {"launch_direction", t.launch_direction}});
   return {{"re_approaches", r.re_approaches}, {"taps", r.taps}, {"tap_launches", std::move(launches)}};

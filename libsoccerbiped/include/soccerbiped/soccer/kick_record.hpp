@@ -15,7 +15,7 @@ namespace soccerbiped {
 struct KickRecord {
   // Planned, as the kick step began.
   double start_time = 0.0;           ///< the kick step began [s]
-  double strength = 0.0;             ///< the swing's strength, in [0, 1.5]
+  double strength = 0.0;             ///< the swing's strength, in [0, 1.5] (a footstep-dribble touch: its commanded toe speed [m/s])
   double com_speed = 0.0;            ///< COM speed along the strike line as the step began [m/s]
   Side leg = Side::kRight;
   StrikePoint strike;                ///< the planned strike point
