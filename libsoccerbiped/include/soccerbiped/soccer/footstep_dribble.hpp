@@ -3,13 +3,14 @@
 /// The dribble planned in footsteps (FootstepDribbleDef): at a touch-down,
 /// the step about to swing is planned from the ball.
 ///
-///   d̂ = unit(aim − ball), turned at most max_direction from the heading
-///   touch:  toe passes ball − contact_offset·d̂ at v_toe·d̂, lands at
-///           ball − (landing_offset − landing_follow·v_toe)·d̂
-///   v_toe:  the toe speed whose launch law sends the ball `travel` [m]
-///   else, behind the ball on its line: a step that puts the other foot in
-///           reach of the ball next step
-///   else:   a step toward a point behind the ball (round it if need be)
+///   d̂ = unit(aim − ball), turned at most max_direction from the stance foot
+///   touch:   toe passes ball − contact_offset·d̂ at v_toe·d̂, lands at
+///            ball − (landing_offset − landing_follow·v_toe)·d̂
+///   v_toe:   the toe speed whose launch law sends the ball `travel` [m]
+///   line-up: behind the ball on its line, the steps to the touch share the
+///            way evenly, the ball foot in the ball's lane
+///   approach: straight to a point behind the ball (beside it first when
+///            level with it or ahead), stopping to turn on the spot
 ///
 /// Every step stays within what the footstep walk is measured to land: its
 /// length and width near the last step's, its turn bounded. Everything is in

@@ -101,9 +101,10 @@ struct DribbleDef {
 /// The dribble on the footstep walk (`--balance capture-point`): at every
 /// touch-down the next footstep is planned from the ball. A swing foot that can
 /// reach it meets it with the toe at a chosen speed along the ball → aim line
-/// (WalkCommand::swing_touch) and lands just behind where the ball was; a
-/// foot that cannot puts the other one in reach for the next step.
-/// Geometry for the human-feet character; lengths in m, speeds in m/s.
+/// (WalkCommand::swing_touch) and lands just behind where the ball was;
+/// otherwise the steps line a foot up with the ball or walk to behind it
+/// (footstep_dribble.hpp). Geometry for the human-feet character; lengths in
+/// m, speeds in m/s. Experimental: controllers/dribble_footstep.json.
 struct FootstepDribbleDef {
   bool enabled = false;            ///< off: the dribble's taps (DribbleDef) on the walk's own steps
   double speed = 0.7;              ///< walking speed while dribbling [m/s]
