@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 
 #include "soccerbiped/model/heading.hpp"
 #include "soccerbiped/soccer/ball_prediction.hpp"
@@ -93,21 +92,20 @@ Eigen::Vector2d FootstepDribble::clear_of_ball(const Eigen::Vector2d& p_WLanding
   // clear of the ball by a margin, where it lands and on its way there (the
   // swing ankle runs about straight from where it starts).
   constexpr int kSamples = 10;
-  std::optional<Eigen::Vector2d> first_hit;
-  for (int i = 1; i <= kSamples && !first_hit; ++i) {
-    const Eigen::Vector2d p = s.p_WSwing + (p_WLanding - s.p_WSwing) * (static_cast<double>(i) / kSamples);
-    if (sole_hits(p, yaw, p_WBall)) first_hit = p;
-  }
-  if (!first_hit) return p_WLanding;
+  bool hits = false;
+  for (int i = 1; i <= kSamples && !hits; ++i)
+    hits = sole_hits(s.p_WSwing + (p_WLanding - s.p_WSwing) * (static_cast<double>(i) / kSamples), yaw, p_WBall);
+  if (!hits) return p_WLanding;
   // Land short of the ball if the step may be that short...
   const Eigen::Vector2d f = unit(yaw);
   const double reach = ball_.radius + def_.foot_clearance;
-  const Eigen::Vector2d back = p_WBall - (def_.foot_toe + reach) * f - ((p_WBall - p_WLanding).dot(left_of(yaw))) * left_of(yaw);
+  // (in the landing's lane, the toe's reach behind the ball)
+  const Eigen::Vector2d rel = p_WBall - p_WLanding;
+  const Eigen::Vector2d back = p_WLanding + (rel.dot(f) - def_.foot_toe - reach) * f;
   const bool back_clear = (back - s.p_WStance).dot(unit(s.stance_yaw)) >= b.forward.x() &&
                           (p_WBall - back).dot(f) > 0.0;
   if (back_clear) return back;
   // ...else one lane aside of the ball, away from it.
-  const Eigen::Vector2d rel = p_WBall - p_WLanding;
   const double across = std::abs(rel.dot(left_of(yaw)));
   const double away = rel.dot(left_of(yaw)) > 0.0 ? -1.0 : 1.0;
   return p_WLanding + away * std::max(0.0, def_.foot_half_width + reach - across) * left_of(yaw);

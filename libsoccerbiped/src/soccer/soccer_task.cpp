@@ -43,13 +43,6 @@ SoccerTask::SoccerTask(const CharacterModel& model, SoccerControllerDef def, Soc
     for (const JointDef& j : model_.joints)
       if (j.child == b && model_.bodies[j.parent].foot == FootSide::kNone) leg_bodies_[side].push_back(j.parent);
   }
-  for (int b = 0; b < static_cast<int>(model_.bodies.size()); ++b) {
-    const FootSide f = model_.bodies[b].foot;
-    // The foot proper: the foot body hanging off a body that is not a foot.
-    for (const JointDef& j : model_.joints)
-      if (f != FootSide::kNone && j.child == b && model_.bodies[j.parent].foot == FootSide::kNone)
-        foot_body_[f == FootSide::kLeft ? 0 : 1] = b;
-  }
   for (int side = 0; side < 2; ++side)
     if (toe_body_[side] < 0 && !leg_bodies_[side].empty()) toe_body_[side] = leg_bodies_[side].front();
 }
@@ -120,7 +113,7 @@ void SoccerTask::plan_dribble_step(const CharacterState& s, const BallState& bal
   d.p_WStance = s.joints[legs_.ankle_of(walk.stance)].anchor_W.head<2>();
   d.swing = walk.swing;
   // The stance foot's own yaw frames the step (the walk's heading may lead it in a turn).
-  d.stance_yaw = heading_of(s.bodies[foot_body_[index_of(walk.stance)]].q_WB);
+  d.stance_yaw = heading_of(s.bodies[model_.joints[legs_.ankle_of(walk.stance)].child].q_WB);
   d.p_WSwing = s.joints[legs_.ankle_of(walk.swing)].anchor_W.head<2>();
   if (walk.planned_step_time > 0.0) d.step_time = walk.planned_step_time;
   d.p_WBall = ball.p_WBl.head<2>();

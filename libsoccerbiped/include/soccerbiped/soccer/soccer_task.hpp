@@ -110,7 +110,6 @@ class SoccerTask {
   TaskPhase phase_ = TaskPhase::kApproach;
   std::array<std::vector<int>, 2> leg_bodies_;  ///< shank, foot, toes by side
   std::array<int, 2> toe_body_{-1, -1};
-  std::array<int, 2> foot_body_{0, 0};  ///< the foot proper (below the ankle) by side
   int last_steps_ = -1;
   double stride_scale_ = 1.0;      ///< duration scale of this step (kick: stride adjustment)
   double step_length_ = 0.45;      ///< running estimate of one step's length [m] (KickDef::initial_step_length)
