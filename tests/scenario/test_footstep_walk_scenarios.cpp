@@ -104,6 +104,32 @@ TEST_CASE("footstep walk: backward steps of 0.2 m, sideways 0.4 m and a 180 degr
   if (plan == 2) CHECK(moved.head<2>().norm() < 0.4);
 }
 
+// The turning walk, opt-in (CapturePointDef::turn_preview, cop_within_sole).
+// A straight step first, so the first turning step is previewed: a turn
+// toward the swing side as the walk's first turning step can still fall, and
+// 0.25 m steps fall on MuJoCo once in two (libsoccerbiped/docs/experiments.md).
+TEST_CASE("footstep walk: with the turn preview and the CoP kept on the sole, 20 steps turning 0.3 rad each land within 2 cm", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  const double length = GENERATE(0.15, 0.35);
+  const double turn = GENERATE(0.3, -0.3);
+  INFO("backend " << backend << ", " << length << " m a step turning " << turn << " rad");
+  Scenario s = footstep_walk(backend, 25.0);
+  s.controller->capture_point.turn_preview = true;
+  s.controller->capture_point.cop_within_sole = true;
+  s.speeds.push_back(SpeedEvent{3.0, 0.7});
+  s.footstep_plan.assign(21, Eigen::Vector2d(length, 0.2));
+  s.footstep_plan.front().x() = 0.3;
+  s.footstep_turns.assign(21, turn);  // circles of about 0.5 m and 1.2 m radius
+  s.footstep_turns.front() = 0.0;
+  const ScenarioReport r = run_scenario(s, backends());
+  REQUIRE_FALSE(r.fell);
+  const std::vector<double> e = footstep_misses(r);
+  REQUIRE(e.size() == 21);
+  INFO("median " << median(e) << " m, largest " << largest(e) << " m");
+  CHECK(median(e) <= 0.01);
+  CHECK(largest(e) <= 0.02);
+}
+
 TEST_CASE("footstep walk: commanded speeds 0.3 and 0.9 m/s met within 5 percent", "[scenario]") {
   const std::string backend = GENERATE(from_range(backend_names()));
   const double speed = GENERATE(0.3, 0.9);

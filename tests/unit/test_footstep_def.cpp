@@ -63,3 +63,24 @@ TEST_CASE("a controller file without a footstep section takes the defaults") {
   CHECK(d.length_bias_limit == defaults.length_bias_limit);
   CHECK(d.width_bias_limit == defaults.width_bias_limit);
 }
+
+TEST_CASE("the footstep walk's turning options are off unless the file turns them on, and must be true or false") {
+  const std::string text = capture_point_walk_controller_json();
+  const CharacterModel feet = human_feet_character();
+  const auto parse = [&](const std::string& t) { return parse_walk_controller(t, "walk.json", feet).capture_point; };
+  const CapturePointDef shipped = parse(text);
+  CHECK_FALSE(shipped.turn_preview);
+  CHECK_FALSE(shipped.cop_within_sole);
+  const std::string last = "\"gravity_feedforward\": true";
+  const CapturePointDef on =
+      parse(with(text, last, last + ", \"turn_preview\": true, \"cop_within_sole\": true"));
+  CHECK(on.turn_preview);
+  CHECK(on.cop_within_sole);
+  std::string error;
+  try {
+    parse(with(text, last, last + ", \"turn_preview\": 1"));
+  } catch (const DataError& e) {
+    error = e.what();
+  }
+  CHECK_THAT(error, Catch::Matchers::StartsWith("walk.json: /capture_point/turn_preview"));
+}

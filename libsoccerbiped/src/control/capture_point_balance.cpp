@@ -11,6 +11,7 @@ namespace soccerbiped {
 namespace {
 
 constexpr double kVelocityProbe = 0.01;  // the IK's joint velocities by a finite step along the path [s]
+constexpr double kSoleMargin = 0.01;     // the stance CoP kept this far inside the sole's edge [m]
 
 Eigen::Matrix2d rotation2(double yaw) {
   const double c = std::cos(yaw), s = std::sin(yaw);
@@ -29,6 +30,8 @@ struct CapturePointBalance::Request {
   bool requested = false;                         // the command's (held hard), not the free walk's
   double following_length = 0.0;                  // the step after it, for the DCM offset wanted [m]
   double following_width = 0.0;                   // and its width [m]
+  std::optional<double> following_turn;           // and its turn [rad]; empty: this step's
+  bool turns = false;                             // a footstep with its own yaw: the DCM offset previews the turn
 };
 
 CapturePointBalance::CapturePointBalance(const CapturePointDef& def, const CharacterModel& model,
@@ -42,6 +45,15 @@ CapturePointBalance::CapturePointBalance(const CapturePointDef& def, const Chara
   const JointDef& ankle = model.joints[legs.ankle[0]];
   for (const JointDef& j : model.joints)
     if (j.parent == ankle.child) toe_offset_F_ = j.anchor_P - j.anchor_C - ankle.anchor_C;
+  // The sole's extent from the ankle, in the foot's frame: where its contact points are.
+  const std::vector<Eigen::Vector3d>& sole = model.bodies[ankle.child].contact_points_B;
+  if (!sole.empty()) {
+    sole_min_F_ = sole_max_F_ = (sole.front() - ankle.anchor_C).head<2>();
+    for (const Eigen::Vector3d& p_F : sole) {
+      sole_min_F_ = sole_min_F_.cwiseMin((p_F - ankle.anchor_C).head<2>());
+      sole_max_F_ = sole_max_F_.cwiseMax((p_F - ankle.anchor_C).head<2>());
+    }
+  }
   mass_.resize(model.bodies.size());
   for (std::size_t b = 0; b < model.bodies.size(); ++b) mass_[b] = model.bodies[b].mass;
   total_mass_ = model.total_mass();
@@ -77,6 +89,9 @@ CapturePointBalance::Request CapturePointBalance::requested_step(const BalanceIn
       // like this one (previewing its length and time fell more often).
       const Eigen::Vector2d following_C = rotation2(w->yaw).transpose() * (next->p_W - w->p_W);
       m.following_width = std::abs(following_C.y());
+      m.following_turn = wrap_angle(next->yaw - w->yaw);
+    } else {
+      m.following_turn.reset();
     }
   } else if (f && (fresh || !m.requested || *f != m.request_C)) {
     // A request relative to the stance ankle is fixed in the world when the
@@ -88,6 +103,7 @@ CapturePointBalance::Request CapturePointBalance::requested_step(const BalanceIn
     m.requested = true;
     m.following_length = f->x();
     m.following_width = std::abs(f->y());
+    m.following_turn.reset();
     m.free_step_length = f->x();
   } else if (!f) {
     // Free walking: the step the steering's desired speed asks for, grown or shrunk gently.
@@ -102,8 +118,10 @@ CapturePointBalance::Request CapturePointBalance::requested_step(const BalanceIn
     m.requested = false;
     m.following_length = m.free_step_length;
     m.following_width = def_.step_width;
+    m.following_turn.reset();
   }
-  return Request{m.request_W, m.request_yaw, m.requested, m.following_length, m.following_width};
+  return Request{m.request_W, m.request_yaw, m.requested, m.following_length, m.following_width, m.following_turn,
+                 in.command.footstep_W.has_value()};
 }
 
 // The stance this tick: its frame S, nominal CoP point u₀, the DCM, and the
@@ -185,6 +203,25 @@ double CapturePointBalance::nominal_step_time(const BalanceInputs& in, const Req
   return std::clamp(T, def_.step_time_min, def_.step_time_max);
 }
 
+Eigen::Vector2d CapturePointBalance::offset_for_following(const Request& req, double stance_yaw, double inward,
+                                                          double tau) const {
+  // One step of preview: the offset b' the step after should end with (the
+  // straight walk's, turned as that step turns), taken back through it,
+  // b = R(Δψ)·(R(Δψ')·b' + d')/τ, d' that step in the new foot's frame. On a
+  // turn this moves the DCM toward the turn's inside, as a walk round a curve
+  // needs; walking straight it is (L/(τ − 1), ±W/(1 + τ)). Only a footstep
+  // asked in the world turns: in the free walk the stance foot's yaw against
+  // the heading is wobble, not a turn, and following it fell more often.
+  // Off (CapturePointDef::turn_preview), the straight walk's offset.
+  if (!def_.turn_preview || !req.turns)
+    return {req.following_length / (tau - 1.0), inward * req.following_width / (1.0 + tau)};
+  const double turn = wrap_angle(req.yaw - stance_yaw);
+  const double turn_next = req.following_turn.value_or(0.0);  // not known: straight
+  const Eigen::Vector2d d_next(req.following_length, inward * req.following_width);
+  const Eigen::Vector2d b_next(d_next.x() / (tau - 1.0), -d_next.y() / (1.0 + tau));
+  return rotation2(turn) * (rotation2(turn_next) * b_next + d_next) / tau;
+}
+
 StepTimingProblem CapturePointBalance::timing_problem(const BalanceInputs& in, const Stance& st, const Request& req,
                                                       double T_nom, const CapturePointMemory& m,
                                                       Eigen::Vector2d* stretch) const {
@@ -198,7 +235,7 @@ StepTimingProblem CapturePointBalance::timing_problem(const BalanceInputs& in, c
   // The offset wanted after the touch-down, and so before it: plus what the
   // touch-down takes, k·(L − L₀) along the step (longer steps lose more: the
   // problem is solved for u' = (1 + k, 1)·u) and a constant sideways.
-  const Eigen::Vector2d b_after(req.following_length / (p.tau_nom - 1.0), inward * req.following_width / (1.0 + p.tau_nom));
+  const Eigen::Vector2d b_after = offset_for_following(req, st.yaw, inward, p.tau_nom);
   const double excess_nom = p.u_nom.x() + st.bias.x() - def_.impact_length;  // the step's length past L₀
   const bool impact_modelled = req.requested || def_.impact_in_free_walk;
   const double k = impact_modelled && excess_nom > 0.0 ? m.impact_gain : 0.0;
@@ -389,8 +426,20 @@ void CapturePointBalance::stance_ankle_torque(const BalanceInputs& in, const Cap
   pose->character_frame[ankle] = true;
   // The weight it carries, not the measured force: that one spikes at every
   // contact event, and a torque that followed it would rock the foot off.
-  const double f_z = s.foot_grf_W[st].z() > def_.contact_force ? total_mass_ * def_.gravity : 0.0;
-  const Eigen::Vector2d r_W = rotation2(yaw_st) * (Eigen::Vector2d(def_.cop_nominal_x, 0.0) + m.cop_offset_S);
+  // Optionally no more than the sole can take under the load it has now: a
+  // torque for the whole weight on a foot that carries less (the vault of a
+  // turning step) puts the CoP past the sole's edge and rolls the foot over.
+  const double f_measured = s.foot_grf_W[st].z();
+  if (!(f_measured > def_.contact_force)) return;
+  const double f_z = total_mass_ * def_.gravity;
+  Eigen::Vector2d r_F = Eigen::Vector2d(def_.cop_nominal_x, 0.0) + m.cop_offset_S;
+  if (def_.cop_within_sole) {
+    // The CoP the torque makes under the load now, r·f_z / f, within the sole less a margin.
+    const double share = std::min(f_measured, f_z) / f_z;
+    const Eigen::Vector2d margin = Eigen::Vector2d::Constant(kSoleMargin);
+    r_F = r_F.cwiseMax((sole_min_F_ + margin) * share).cwiseMin((sole_max_F_ - margin) * share);
+  }
+  const Eigen::Vector2d r_W = rotation2(yaw_st) * r_F;
   // On the foot: −r × F for a vertical ground force F at r from the ankle.
   pose->tau_ff_W[ankle] += Eigen::Vector3d(-r_W.y() * f_z, r_W.x() * f_z, 0.0);
 }
@@ -432,6 +481,11 @@ void CapturePointBalance::touchdown(const CharacterState& state, const Touchdown
   const Eigen::Matrix2d R_old = rotation2(m.stance_yaw);
   m.impact_pending = true;
   m.impact_plan_S = m.offset_S;
+  if (def_.turn_preview) {
+    // Planned in the old stance's frame, measured in the new one's: on a turn they differ.
+    const double new_yaw = heading_of(state.bodies[foot_body_[index_of(t.new_stance)]].q_WB);
+    m.impact_plan_S = rotation2(wrap_angle(new_yaw - m.stance_yaw)).transpose() * m.offset_S;
+  }
   m.impact_length = (R_old.transpose() * (t.p_WLanded - t.p_WOldStance).head<2>()).x();
   m.impact_inward = t.old_stance == Side::kLeft ? 1.0 : -1.0;
   const double grow = std::exp(omega_ * t.step_time);

@@ -42,6 +42,8 @@ struct CapturePointMemory {
   Eigen::Vector2d request_C = Eigen::Vector2d::Zero();  ///< the command's footstep it came from [m]
   double following_length = 0.0;       ///< the step after it [m]
   double following_width = 0.2;        ///< the step after it, sideways [m]
+  /// How far the step after it turns the foot [rad]; empty: not known (taken as straight).
+  std::optional<double> following_turn;
   /// The pendulum's error on this character, as the offset of the centre of
   /// pressure that acts from the one the ankle commands, learned per stance
   /// side from each step's touch-down DCM against the LIP's prediction [m], S.

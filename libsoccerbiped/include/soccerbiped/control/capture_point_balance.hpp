@@ -55,6 +55,8 @@ class CapturePointBalance final : public BalanceStrategy {
   double planned_step_time(double length, double v_des) const;
   double nominal_step_time(const BalanceInputs& in, const Request& req, double scheduled,
                            const CapturePointMemory& m) const;
+  /// The DCM offset wanted at touch-down for the step after this one [m], S.
+  Eigen::Vector2d offset_for_following(const Request& req, double stance_yaw, double inward, double tau) const;
   StepTimingProblem timing_problem(const BalanceInputs& in, const Stance& st, const Request& req, double T_nom,
                                    const CapturePointMemory& m, Eigen::Vector2d* stretch) const;
   StepTimingSolution solve_with_recovery(const BalanceInputs& in, StepTimingProblem& p, CapturePointMemory& m) const;
@@ -83,6 +85,8 @@ class CapturePointBalance final : public BalanceStrategy {
   double total_mass_ = 0.0;               // [kg]
   std::vector<std::vector<int>> below_;   // per joint: the bodies it carries
   int root_ = 0;
+  Eigen::Vector2d sole_min_F_ = Eigen::Vector2d::Constant(-1e9);  // the sole's contact points from the ankle, foot frame [m]
+  Eigen::Vector2d sole_max_F_ = Eigen::Vector2d::Constant(1e9);
   Eigen::Vector3d toe_offset_F_ = Eigen::Vector3d::Zero();  // the toe body's centre from the ankle, foot frame [m]
 };
 

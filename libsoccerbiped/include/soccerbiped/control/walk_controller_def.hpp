@@ -178,6 +178,16 @@ struct CapturePointDef {
   double touch_descent = 0.05;  ///< after a touch's landing path, the step lasts at least this [s]
   bool velocity_feedforward = true;    ///< the servos damp toward the path's joint velocities
   bool gravity_feedforward = true;     ///< the swing servos carry the leg's weight
+  /// Walking round a curve: the DCM offset wanted at touch-down previews the
+  /// turn of a footstep asked in the world and of the one after it, so the
+  /// DCM runs inside the turn (off: the straight walk's offset, turned with
+  /// the stance foot). With cop_within_sole, 20-step plans turning 0.3 rad a
+  /// step land within 2 cm; off, 0.2 rad a step falls.
+  bool turn_preview = false;
+  /// The stance ankle's CoP torque, made for the whole weight, is kept
+  /// within the sole (less a margin) under the load the foot measures now:
+  /// on a turning step's vault the whole-weight torque rolls the foot over.
+  bool cop_within_sole = false;
 };
 
 struct FelDef {
