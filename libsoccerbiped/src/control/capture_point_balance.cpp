@@ -30,7 +30,7 @@ struct CapturePointBalance::Request {
   bool requested = false;                         // the command's (held hard), not the free walk's
   double following_length = 0.0;                  // the step after it, for the DCM offset wanted [m]
   double following_width = 0.0;                   // and its width [m]
-  std::optional<double> following_turn;           // and its turn [rad]; empty: this step's
+  std::optional<double> following_turn;           // and its turn [rad]; empty: not known (straight)
   bool turns = false;                             // a footstep with its own yaw: the DCM offset previews the turn
 };
 

@@ -17,6 +17,11 @@
 /// a quintic to the start of a straight run at the touch's velocity, the run,
 /// then a quintic to the landing.
 ///
+/// Walking round curves (opt-in, CapturePointDef::turn_preview): the offset
+/// wanted at touch-down previews the turn of a world footstep and the next
+/// one, b = R(Δψ)·(R(Δψ')·b' + d')/τ; cop_within_sole keeps the CoP the ankle
+/// torque makes within the sole under the load the foot measures.
+///
 /// The footstep is the command's (footstep_C, relative to the stance ankle in
 /// the heading frame), else one the steering gives: forward v_des·T, sideways
 /// the nominal width plus v_y·T, T from the speed schedule.
