@@ -4,9 +4,11 @@
 // landing accuracy of requested footsteps is measured over many plans.
 // Success = no fall and every requested step landed within the tolerance.
 // The detail table pools the steps: the distribution of the landing miss.
-// Four families share this code and differ in their ranges only:
+// Five families share this code and differ in their ranges only:
 // footsteps (length wanders), footsteps-width (width wanders too),
-// footsteps-turn (turning plans), footsteps-fresh (every step drawn afresh).
+// footsteps-turn (turning plans), footsteps-fresh (every step drawn afresh),
+// footsteps-manoeuvre (walk, stop, turn on the spot, walk again: the steps a
+// planner asks to get round a ball).
 
 #include <algorithm>
 #include <cmath>
@@ -31,14 +33,48 @@ constexpr double kNaturalLength = 0.385;
 constexpr double kNaturalWidth = 0.2;
 constexpr int kMaxSteps = 200;
 
+enum class Draw { kWander, kFresh, kManoeuvre };
+
 struct FootstepRanges {
   double duration = 0.0;
   int steps = 0;
   Range length, length_change, width, width_change;
-  bool fresh = false;        // each step drawn afresh from length x width (no wander)
+  Draw draw = Draw::kWander;
   std::optional<Range> turn;  // each step's turn [rad], + left; empty: straight plans
+  // manoeuvre: walks of walk_steps steps, then a stop, then spot_steps steps
+  // on the spot each turning a draw from spot_turn [rad] one way.
+  Range walk_steps, spot_steps, spot_turn;
   double tolerance = 0.0;    // [m]
 };
+
+// A manoeuvre plan: walk (the length moving toward a drawn one by at most
+// length_change's upper bound a step), stop the same way, turn on the spot,
+// and again, until the plan has its steps. Turns while walking from `turn`.
+void draw_manoeuvres(const FootstepRanges& g, TrialRng& rng, Scenario* s) {
+  const double rate = g.length_change.upper;
+  const double width = std::clamp(kNaturalWidth, g.width.lower, g.width.upper);
+  double length = std::clamp(kNaturalLength, g.length.lower, g.length.upper);
+  const auto add = [&](double l, double turn) {
+    if (static_cast<int>(s->footstep_plan.size()) >= g.steps) return;
+    s->footstep_plan.emplace_back(l, width);
+    s->footstep_turns.push_back(turn);
+  };
+  while (static_cast<int>(s->footstep_plan.size()) < g.steps) {
+    const double wanted = rng.uniform(g.length.lower, g.length.upper);
+    const int walking = static_cast<int>(std::lround(rng.uniform(g.walk_steps.lower, g.walk_steps.upper)));
+    for (int k = 0; k < walking; ++k) {
+      length = std::clamp(wanted, length - rate, length + rate);
+      add(length, g.turn ? rng.uniform(g.turn->lower, g.turn->upper) : 0.0);
+    }
+    while (length > 0.0) {
+      length = std::max(0.0, length - rate);
+      add(length, 0.0);
+    }
+    const double way = rng.uniform(0.0, 1.0) < 0.5 ? -1.0 : 1.0;
+    const int turning = static_cast<int>(std::lround(rng.uniform(g.spot_steps.lower, g.spot_steps.upper)));
+    for (int k = 0; k < turning; ++k) add(0.0, way * rng.uniform(g.spot_turn.lower, g.spot_turn.upper));
+  }
+}
 
 TrialResult run_trial(const FootstepRanges& g, const TrialInput& in) {
   // The draw order is part of the reproducibility contract: never reorder.
@@ -50,8 +86,9 @@ TrialResult run_trial(const FootstepRanges& g, const TrialInput& in) {
   s.blow_up_is_error = false;  // a blown-up trial is recorded as a failure; the batch goes on
   double length = std::clamp(kNaturalLength, g.length.lower, g.length.upper);
   double width = std::clamp(kNaturalWidth, g.width.lower, g.width.upper);
-  for (int k = 0; k < g.steps; ++k) {
-    if (g.fresh) {
+  if (g.draw == Draw::kManoeuvre) draw_manoeuvres(g, *in.rng, &s);
+  for (int k = 0; k < g.steps && g.draw != Draw::kManoeuvre; ++k) {
+    if (g.draw == Draw::kFresh) {
       length = in.rng->uniform(g.length.lower, g.length.upper);
       width = in.rng->uniform(g.width.lower, g.width.upper);
     } else {
@@ -75,7 +112,7 @@ TrialResult run_trial(const FootstepRanges& g, const TrialInput& in) {
   nlohmann::json plan = nlohmann::json::array();
   for (std::size_t k = 0; k < s.footstep_plan.size(); ++k) {
     const Eigen::Vector2d& f = s.footstep_plan[k];
-    if (g.turn)
+    if (!s.footstep_turns.empty())
       plan.push_back({f.x(), f.y(), s.footstep_turns[k]});
     else
       plan.push_back({f.x(), f.y()});
@@ -106,14 +143,15 @@ TrialResult run_trial(const FootstepRanges& g, const TrialInput& in) {
   out.replay += in.overrides->replay_options(ReplayProgram::kWalk);
   for (std::size_t k = 0; k < s.footstep_plan.size(); ++k) {
     const Eigen::Vector2d& f = s.footstep_plan[k];
-    out.replay += g.turn ? fmt::format(" --footstep {},{},{}", f.x(), f.y(), s.footstep_turns[k])
+    out.replay += !s.footstep_turns.empty() ? fmt::format(" --footstep {},{},{}", f.x(), f.y(), s.footstep_turns[k])
                          : fmt::format(" --footstep {},{}", f.x(), f.y());
   }
   return out;
 }
 
 TrialFn configure(const RangesSection& s, const RunSettings& settings) {
-  s.allow_only({"duration", "steps", "draw", "length", "length_change", "width", "width_change", "turn", "tolerance"});
+  s.allow_only({"duration", "steps", "draw", "length", "length_change", "width", "width_change", "turn", "walk_steps",
+                "spot_steps", "spot_turn", "tolerance"});
   FootstepRanges g;
   g.duration = settings.duration ? *settings.duration : s.positive("duration");
   const double steps = s.number("steps");
@@ -124,11 +162,19 @@ TrialFn configure(const RangesSection& s, const RunSettings& settings) {
   g.length = s.range("length", kMinFootstepLength, kMaxFootstepLength);
   g.width = s.range("width", kMinFootstepWidth, kMaxFootstepWidth);
   const std::string draw = s.has("draw") ? s.text("draw") : "wander";
-  if (draw != "wander" && draw != "fresh") s.fail("draw", fmt::format("must be wander or fresh, got {}", draw));
-  g.fresh = draw == "fresh";
-  if (!g.fresh) {
+  if (draw != "wander" && draw != "fresh" && draw != "manoeuvre")
+    s.fail("draw", fmt::format("must be wander, fresh or manoeuvre, got {}", draw));
+  g.draw = draw == "fresh" ? Draw::kFresh : draw == "manoeuvre" ? Draw::kManoeuvre : Draw::kWander;
+  if (g.draw != Draw::kFresh) {
     g.length_change = s.range("length_change", -0.5, 0.5);
     g.width_change = s.range("width_change", -0.3, 0.3);
+  }
+  if (g.draw == Draw::kManoeuvre) {
+    if (!(g.length_change.upper > 0.0)) s.fail("length_change", "a manoeuvre's upper bound (its rate) must be > 0");
+    if (!(g.length.lower >= 0.0)) s.fail("length", "a manoeuvre walks forward: the lower bound must be >= 0");
+    g.walk_steps = s.range("walk_steps", 1.0, 20.0);
+    g.spot_steps = s.range("spot_steps", 1.0, 20.0);
+    g.spot_turn = s.range("spot_turn", 0.0, kMaxFootstepTurn);
   }
   if (s.has("turn")) g.turn = s.range("turn", -kMaxFootstepTurn, kMaxFootstepTurn);
   g.tolerance = s.positive("tolerance");
@@ -194,6 +240,10 @@ FamilyDef footsteps_turn_family() {
 }
 FamilyDef footsteps_fresh_family() {
   return footsteps_family("footsteps-fresh", "a run of footsteps each drawn afresh from a length and width range");
+}
+FamilyDef footsteps_manoeuvre_family() {
+  return footsteps_family("footsteps-manoeuvre",
+                          "a run of footsteps that walks, stops, turns on the spot and walks again");
 }
 
 }  // namespace soccerbiped::eval

@@ -119,7 +119,7 @@ TEST_CASE("ranges errors name the file, the JSON path and the reason") {
                     Equals("/no/such/ranges.json: cannot open file for reading"));
   CHECK_THROWS_WITH(find_family("penalty"),
                     Equals("--family: unknown family 'penalty' (known: walk-push, push-bisect, walk-speed, footsteps, footsteps-width, "
-                           "footsteps-turn, footsteps-fresh, kick, kick-long, kick-aim, "
+                           "footsteps-turn, footsteps-fresh, footsteps-manoeuvre, kick, kick-long, kick-aim, "
                            "kick-distance, "
                            "dribble, moving-ball)"));
 }
@@ -355,6 +355,67 @@ TEST_CASE("footsteps draws bounded plans and judges every step against the toler
   }
   CHECK(loose[0].params != loose[1].params);
   CHECK_THAT(summary_tables(loose), Contains("Landing miss over all requested steps"));
+}
+
+TEST_CASE("footsteps-manoeuvre stops before it turns on the spot, turns one way, and walks again", "[engine]") {
+  const RangesFile ranges = RangesFile::parse(R"({"schema": "soccerbiped.eval-ranges/1", "footsteps-manoeuvre": {
+      "duration": 13, "steps": 10, "draw": "manoeuvre", "length": [0.2, 0.3], "length_change": [-0.1, 0.1],
+      "width": [0.2, 0.2], "width_change": [0, 0], "turn": [-0.1, 0.1],
+      "walk_steps": [1, 2], "spot_steps": [2, 3], "spot_turn": [0.2, 0.3], "tolerance": 1.0}})",
+                                              "r.json");
+  const FamilyDef& family = find_family("footsteps-manoeuvre");
+  BatchPlan plan;
+  plan.family = &family;
+  plan.backends = {builtin_backends().names().front()};
+  plan.trials = 2;
+  plan.jobs = 2;
+  plan.trial = family.configure(ranges.section("footsteps-manoeuvre"), {});
+  const std::vector<TrialRecord> records = run_batch(plan, builtin_backends());
+  REQUIRE(records.size() == 2);
+  for (const TrialRecord& r : records) {
+    INFO("trial " << r.trial);
+    REQUIRE(r.params["plan"].size() == 10);
+    double previous_length = 0.3;  // the walk's own 0.385 m, held within the length range
+    double spot_way = 0.0;         // the way the current spot turn turns: 0 when walking
+    int spot_steps = 0;
+    for (const auto& step : r.params["plan"]) {
+      const double length = step[0].get<double>(), turn = step[2].get<double>();
+      CHECK(step[1].get<double>() == 0.2);
+      CHECK(std::abs(length - previous_length) <= 0.1 + 1e-12);
+      if (length == 0.0 && turn != 0.0) {  // on the spot: only once stopped, one way, within the range
+        CHECK(previous_length == 0.0);
+        CHECK(std::abs(turn) >= 0.2);
+        CHECK(std::abs(turn) <= 0.3);
+        if (spot_way != 0.0) CHECK(turn * spot_way > 0.0);
+        spot_way = turn > 0.0 ? 1.0 : -1.0;
+        ++spot_steps;
+      } else {
+        CHECK(std::abs(turn) <= 0.1);
+        spot_way = 0.0;
+      }
+      previous_length = length;
+    }
+    CHECK(spot_steps >= 2);  // 10 steps hold a walk, a stop and a spot turn
+    CHECK(r.details["misses"].size() == 10);
+  }
+  CHECK(records[0].params != records[1].params);
+}
+
+TEST_CASE("footsteps-manoeuvre refuses an unknown draw and spot turns past the walk's per-step bound") {
+  const auto configure = [](const std::string& section) {
+    const RangesFile f = RangesFile::parse(
+        R"({"schema": "soccerbiped.eval-ranges/1", "footsteps-manoeuvre": {"duration": 30, "steps": 20,
+            "length": [0.2, 0.45], "length_change": [-0.15, 0.15], "width": [0.2, 0.2], "width_change": [0, 0],
+            "walk_steps": [2, 5], "spot_steps": [2, 4], "tolerance": 0.03, )" +
+            section + "}}",
+        "r.json");
+    find_family("footsteps-manoeuvre").configure(f.section("footsteps-manoeuvre"), {});
+  };
+  CHECK_NOTHROW(configure(R"("draw": "manoeuvre", "spot_turn": [0.2, 0.39])"));
+  CHECK_THROWS_WITH(configure(R"("draw": "manouvre", "spot_turn": [0.2, 0.39])"),
+                    Equals("r.json: /footsteps-manoeuvre/draw: must be wander, fresh or manoeuvre, got manouvre"));
+  CHECK_THROWS_WITH(configure(R"("draw": "manoeuvre", "spot_turn": [0.2, 3.0])"),
+                    Contains("/footsteps-manoeuvre/spot_turn"));
 }
 
 TEST_CASE("footsteps rejects a fractional step count and a run too short for its steps") {
