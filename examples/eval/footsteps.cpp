@@ -76,6 +76,25 @@ void draw_manoeuvres(const FootstepRanges& g, TrialRng& rng, Scenario* s) {
   }
 }
 
+// A wandering plan (each step's length and width moved by a draw, held in
+// range) or a fresh one (each drawn anew), turning by a draw if `turn` is set.
+void draw_steps(const FootstepRanges& g, TrialRng& rng, Scenario* s) {
+  double length = std::clamp(kNaturalLength, g.length.lower, g.length.upper);
+  double width = std::clamp(kNaturalWidth, g.width.lower, g.width.upper);
+  for (int k = 0; k < g.steps; ++k) {
+    if (g.draw == Draw::kFresh) {
+      length = rng.uniform(g.length.lower, g.length.upper);
+      width = rng.uniform(g.width.lower, g.width.upper);
+    } else {
+      length = std::clamp(length + rng.uniform(g.length_change.lower, g.length_change.upper), g.length.lower,
+                          g.length.upper);
+      width = std::clamp(width + rng.uniform(g.width_change.lower, g.width_change.upper), g.width.lower, g.width.upper);
+    }
+    s->footstep_plan.emplace_back(length, width);
+    if (g.turn) s->footstep_turns.push_back(rng.uniform(g.turn->lower, g.turn->upper));
+  }
+}
+
 TrialResult run_trial(const FootstepRanges& g, const TrialInput& in) {
   // The draw order is part of the reproducibility contract: never reorder.
   Scenario s;
@@ -84,22 +103,10 @@ TrialResult run_trial(const FootstepRanges& g, const TrialInput& in) {
   s.duration = g.duration;
   s.seed = in.seed;
   s.blow_up_is_error = false;  // a blown-up trial is recorded as a failure; the batch goes on
-  double length = std::clamp(kNaturalLength, g.length.lower, g.length.upper);
-  double width = std::clamp(kNaturalWidth, g.width.lower, g.width.upper);
-  if (g.draw == Draw::kManoeuvre) draw_manoeuvres(g, *in.rng, &s);
-  for (int k = 0; k < g.steps && g.draw != Draw::kManoeuvre; ++k) {
-    if (g.draw == Draw::kFresh) {
-      length = in.rng->uniform(g.length.lower, g.length.upper);
-      width = in.rng->uniform(g.width.lower, g.width.upper);
-    } else {
-      length = std::clamp(length + in.rng->uniform(g.length_change.lower, g.length_change.upper), g.length.lower,
-                          g.length.upper);
-      width = std::clamp(width + in.rng->uniform(g.width_change.lower, g.width_change.upper), g.width.lower,
-                         g.width.upper);
-    }
-    s.footstep_plan.emplace_back(length, width);
-    if (g.turn) s.footstep_turns.push_back(in.rng->uniform(g.turn->lower, g.turn->upper));
-  }
+  if (g.draw == Draw::kManoeuvre)
+    draw_manoeuvres(g, *in.rng, &s);
+  else
+    draw_steps(g, *in.rng, &s);
   in.overrides->apply(&s);
   const ScenarioReport r = run_scenario(s, *in.backends);
 
