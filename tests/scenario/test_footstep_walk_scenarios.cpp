@@ -104,6 +104,39 @@ TEST_CASE("footstep walk: backward steps of 0.2 m, sideways 0.4 m and a 180 degr
   if (plan == 2) CHECK(moved.head<2>().norm() < 0.4);
 }
 
+// The steps a planner asks to get round a ball (two plans of the
+// footsteps-manoeuvre eval family, seed 1, rounded): short turning steps out
+// of the free walk, a stop, turns on the spot and a restart. With the CoP
+// kept on the sole shrunk by the load, down to 0.7 of the weight (opt-in,
+// CapturePointDef::cop_within_sole, cop_load_floor); the shipped walk misses
+// them on ODE (libsoccerbiped/docs/experiments.md, 2026-12-24 evening).
+TEST_CASE("footstep walk: with the CoP kept on the sole under load, short turning steps, a stop, turns on the spot and a restart land within 3 cm", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  struct Step { double length, turn; };
+  const int plan = GENERATE(0, 1);
+  INFO("backend " << backend << ", plan " << plan);
+  const std::vector<Step> steps =
+      plan == 0 ? std::vector<Step>{{0.25, 0.08}, {0.25, 0.05}, {0.25, 0.08}, {0.25, 0.15}, {0.1, 0.0}, {0.0, 0.0},
+                                    {0.0, -0.36}, {0.0, -0.25}, {0.0, -0.31}, {0.15, 0.05}, {0.3, -0.05}, {0.38, -0.03},
+                                    {0.23, 0.0}, {0.08, 0.0}, {0.0, 0.0}}
+                : std::vector<Step>{{0.24, 0.02}, {0.21, 0.04}, {0.21, -0.02}, {0.21, 0.05}, {0.06, 0.0}, {0.0, 0.0},
+                                    {0.0, 0.2}, {0.0, 0.29}, {0.0, 0.22}, {0.15, -0.04}, {0.21, 0.11}, {0.21, 0.0}};
+  Scenario s = footstep_walk(backend, 16.0);
+  s.controller->capture_point.cop_within_sole = true;
+  s.controller->capture_point.cop_load_floor = 0.7;
+  for (const Step& k : steps) {
+    s.footstep_plan.emplace_back(k.length, 0.2);
+    s.footstep_turns.push_back(k.turn);
+  }
+  const ScenarioReport r = run_scenario(s, backends());
+  REQUIRE_FALSE(r.fell);
+  const std::vector<double> e = footstep_misses(r);
+  REQUIRE(e.size() == steps.size());
+  INFO("largest miss " << largest(e) << " m, median " << median(e) << " m");
+  CHECK(median(e) <= 0.015);
+  CHECK(largest(e) <= 0.03);
+}
+
 // The turning walk, opt-in (CapturePointDef::turn_preview, cop_within_sole).
 // A straight step first, so the first turning step is previewed: a turn
 // toward the swing side as the walk's first turning step can still fall, and

@@ -71,16 +71,25 @@ TEST_CASE("the footstep walk's turning options are off unless the file turns the
   const CapturePointDef shipped = parse(text);
   CHECK_FALSE(shipped.turn_preview);
   CHECK_FALSE(shipped.cop_within_sole);
+  CHECK(shipped.cop_load_floor == 0.0);
   const std::string last = "\"gravity_feedforward\": true";
-  const CapturePointDef on =
-      parse(with(text, last, last + ", \"turn_preview\": true, \"cop_within_sole\": true"));
+  const CapturePointDef on = parse(
+      with(text, last, last + ", \"turn_preview\": true, \"cop_within_sole\": true, \"cop_load_floor\": 0.7"));
   CHECK(on.turn_preview);
   CHECK(on.cop_within_sole);
-  std::string error;
-  try {
-    parse(with(text, last, last + ", \"turn_preview\": 1"));
-  } catch (const DataError& e) {
-    error = e.what();
-  }
-  CHECK_THAT(error, Catch::Matchers::StartsWith("walk.json: /capture_point/turn_preview"));
+  CHECK(on.cop_load_floor == Approx(0.7));
+  const auto error_of = [&](const std::string& t) {
+    try {
+      parse(t);
+    } catch (const DataError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CHECK_THAT(error_of(with(text, last, last + ", \"turn_preview\": 1")),
+             Catch::Matchers::StartsWith("walk.json: /capture_point/turn_preview"));
+  // The load floor is a share of the weight.
+  for (const char* bad : {"1.2", "-0.1", "\"high\""})
+    CHECK_THAT(error_of(with(text, last, last + ", \"cop_load_floor\": " + bad)),
+               Catch::Matchers::StartsWith("walk.json: /capture_point/cop_load_floor"));
 }

@@ -435,7 +435,9 @@ void CapturePointBalance::stance_ankle_torque(const BalanceInputs& in, const Cap
   Eigen::Vector2d r_F = Eigen::Vector2d(def_.cop_nominal_x, 0.0) + m.cop_offset_S;
   if (def_.cop_within_sole) {
     // The CoP the torque makes under the load now, r·f_z / f, within the sole less a margin.
-    const double share = std::min(f_measured, f_z) / f_z;
+    // While the load moves between the feet the share keeps a floor: a sole that
+    // shrank with the load to nothing would give up the DCM's control then.
+    const double share = std::max(def_.cop_load_floor, std::min(f_measured, f_z) / f_z);
     const Eigen::Vector2d margin = Eigen::Vector2d::Constant(kSoleMargin);
     r_F = r_F.cwiseMax((sole_min_F_ + margin) * share).cwiseMin((sole_max_F_ - margin) * share);
   }

@@ -227,6 +227,10 @@ void read_capture_point(const JsonNode& n, CapturePointDef* c) {
   if (n.has("impact_in_free_walk")) c->impact_in_free_walk = n.at("impact_in_free_walk").boolean();
   if (n.has("turn_preview")) c->turn_preview = n.at("turn_preview").boolean();
   if (n.has("cop_within_sole")) c->cop_within_sole = n.at("cop_within_sole").boolean();
+  if (n.has("cop_load_floor")) {
+    c->cop_load_floor = n.at("cop_load_floor").non_negative();
+    if (c->cop_load_floor > 1.0) n.at("cop_load_floor").fail("is a share of the weight: must be in [0, 1]");
+  }
   if (!(c->step_time_min <= c->step_time_max))
     n.fail(fmt::format("needs step_time_min <= step_time_max, got {} / {}", c->step_time_min, c->step_time_max));
   if (c->reach_fraction > 1.0) n.at("reach_fraction").fail("must be in (0, 1]");

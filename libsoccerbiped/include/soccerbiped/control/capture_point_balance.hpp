@@ -19,8 +19,9 @@
 ///
 /// Walking round curves (opt-in, CapturePointDef::turn_preview): the offset
 /// wanted at touch-down previews the turn of a world footstep and the next
-/// one, b = R(Δψ)·(R(Δψ')·b' + d')/τ; cop_within_sole keeps the CoP the ankle
-/// torque makes within the sole under the load the foot measures.
+/// one, b = R(Δψ)·(R(Δψ')·b' + d')/τ. cop_within_sole (opt-in) keeps the
+/// ankle's CoP within the sole shrunk by the share of the weight the foot
+/// measures (no less than cop_load_floor).
 ///
 /// The footstep is the command's (footstep_C, relative to the stance ankle in
 /// the heading frame), else one the steering gives: forward v_des·T, sideways

@@ -184,10 +184,16 @@ struct CapturePointDef {
   /// the stance foot). With cop_within_sole, 20-step plans turning 0.3 rad a
   /// step land within 2 cm; off, 0.2 rad a step falls.
   bool turn_preview = false;
-  /// The stance ankle's CoP torque, made for the whole weight, is kept
-  /// within the sole (less a margin) under the load the foot measures now:
-  /// on a turning step's vault the whole-weight torque rolls the foot over.
+  /// The stance ankle's CoP torque, made for the whole weight, keeps its CoP
+  /// within the sole (less a margin) shrunk by the share of the weight the
+  /// foot measures now: on a foot that carries less (a turning step's vault,
+  /// a short step out of a walk) a whole-weight torque for a CoP near the
+  /// edge puts the real one past it and rolls the foot over.
   bool cop_within_sole = false;
+  /// With cop_within_sole, the least share of the weight the sole is shrunk
+  /// to [1], in [0, 1], while the load moves between the feet: a limit that
+  /// shrank with the load to nothing would give up the DCM's control then.
+  double cop_load_floor = 0.0;
 };
 
 struct FelDef {
