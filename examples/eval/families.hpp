@@ -25,6 +25,7 @@ FamilyDef footsteps_width_family();
 FamilyDef footsteps_turn_family();
 FamilyDef footsteps_fresh_family();
 FamilyDef footsteps_manoeuvre_family();
+FamilyDef footsteps_manoeuvre_hard_family();
 /// The soccer skills (soccer_families.cpp): a penalty kick from a random start,
 /// an open-field kick of a commanded distance, a dribble, a rolling ball.
 FamilyDef kick_family();

@@ -4,11 +4,12 @@
 // landing accuracy of requested footsteps is measured over many plans.
 // Success = no fall and every requested step landed within the tolerance.
 // The detail table pools the steps: the distribution of the landing miss.
-// Five families share this code and differ in their ranges only:
+// Six families share this code and differ in their ranges only:
 // footsteps (length wanders), footsteps-width (width wanders too),
 // footsteps-turn (turning plans), footsteps-fresh (every step drawn afresh),
 // footsteps-manoeuvre (walk, stop, turn on the spot, walk again: the steps a
-// planner asks to get round a ball).
+// planner asks to get round a ball), footsteps-manoeuvre-hard (the spot turns
+// entered from a short moving step, the walk restarted at a drawn length).
 
 #include <algorithm>
 #include <cmath>
@@ -44,16 +45,22 @@ struct FootstepRanges {
   // manoeuvre: walks of walk_steps steps, then a stop, then spot_steps steps
   // on the spot each turning a draw from spot_turn [rad] one way.
   Range walk_steps, spot_steps, spot_turn;
+  // The harder manoeuvre: the stop cut short at a step drawn from spot_entry
+  // [m], so the spot turn starts from a moving step, and the walk after it
+  // restarting at a length drawn from restart [m]. Empty: stop to rest, restart at the rate.
+  std::optional<Range> spot_entry, restart;
   double tolerance = 0.0;    // [m]
 };
 
 // A manoeuvre plan: walk (the length moving toward a drawn one by at most
 // length_change's upper bound a step), stop the same way, turn on the spot,
 // and again, until the plan has its steps. Turns while walking from `turn`.
+// The harder one (spot_entry, restart) draws more, after the others of its walk.
 void draw_manoeuvres(const FootstepRanges& g, TrialRng& rng, Scenario* s) {
   const double rate = g.length_change.upper;
   const double width = std::clamp(kNaturalWidth, g.width.lower, g.width.upper);
   double length = std::clamp(kNaturalLength, g.length.lower, g.length.upper);
+  std::optional<double> restart;  // the first step's length after a spot turn
   const auto add = [&](double l, double turn) {
     if (static_cast<int>(s->footstep_plan.size()) >= g.steps) return;
     s->footstep_plan.emplace_back(l, width);
@@ -63,16 +70,19 @@ void draw_manoeuvres(const FootstepRanges& g, TrialRng& rng, Scenario* s) {
     const double wanted = rng.uniform(g.length.lower, g.length.upper);
     const int walking = static_cast<int>(std::lround(rng.uniform(g.walk_steps.lower, g.walk_steps.upper)));
     for (int k = 0; k < walking; ++k) {
-      length = std::clamp(wanted, length - rate, length + rate);
+      length = k == 0 && restart ? *restart : std::clamp(wanted, length - rate, length + rate);
       add(length, g.turn ? rng.uniform(g.turn->lower, g.turn->upper) : 0.0);
     }
-    while (length > 0.0) {
-      length = std::max(0.0, length - rate);
+    const double entry = g.spot_entry ? rng.uniform(g.spot_entry->lower, g.spot_entry->upper) : 0.0;
+    while (length > entry) {
+      length = std::max(entry, length - rate);
       add(length, 0.0);
     }
     const double way = rng.uniform(0.0, 1.0) < 0.5 ? -1.0 : 1.0;
     const int turning = static_cast<int>(std::lround(rng.uniform(g.spot_steps.lower, g.spot_steps.upper)));
     for (int k = 0; k < turning; ++k) add(0.0, way * rng.uniform(g.spot_turn.lower, g.spot_turn.upper));
+    length = 0.0;
+    if (g.restart) restart = rng.uniform(g.restart->lower, g.restart->upper);
   }
 }
 
@@ -158,7 +168,7 @@ TrialResult run_trial(const FootstepRanges& g, const TrialInput& in) {
 
 TrialFn configure(const RangesSection& s, const RunSettings& settings) {
   s.allow_only({"duration", "steps", "draw", "length", "length_change", "width", "width_change", "turn", "walk_steps",
-                "spot_steps", "spot_turn", "tolerance"});
+                "spot_steps", "spot_turn", "spot_entry", "restart", "tolerance"});
   FootstepRanges g;
   g.duration = settings.duration ? *settings.duration : s.positive("duration");
   const double steps = s.number("steps");
@@ -182,6 +192,9 @@ TrialFn configure(const RangesSection& s, const RunSettings& settings) {
     g.walk_steps = s.range("walk_steps", 1.0, 20.0);
     g.spot_steps = s.range("spot_steps", 1.0, 20.0);
     g.spot_turn = s.range("spot_turn", 0.0, kMaxFootstepTurn);
+    // A spot turn is a step of length 0: the step before it may be no longer than the rate.
+    if (s.has("spot_entry")) g.spot_entry = s.range("spot_entry", 0.0, g.length_change.upper);
+    if (s.has("restart")) g.restart = s.range("restart", 0.0, g.length.upper);
   }
   if (s.has("turn")) g.turn = s.range("turn", -kMaxFootstepTurn, kMaxFootstepTurn);
   g.tolerance = s.positive("tolerance");
@@ -251,6 +264,11 @@ FamilyDef footsteps_fresh_family() {
 FamilyDef footsteps_manoeuvre_family() {
   return footsteps_family("footsteps-manoeuvre",
                           "a run of footsteps that walks, stops, turns on the spot and walks again");
+}
+FamilyDef footsteps_manoeuvre_hard_family() {
+  return footsteps_family("footsteps-manoeuvre-hard",
+                          "as footsteps-manoeuvre, turning on the spot straight from a short moving step and "
+                          "restarting at a drawn length");
 }
 
 }  // namespace soccerbiped::eval

@@ -119,7 +119,7 @@ TEST_CASE("ranges errors name the file, the JSON path and the reason") {
                     Equals("/no/such/ranges.json: cannot open file for reading"));
   CHECK_THROWS_WITH(find_family("penalty"),
                     Equals("--family: unknown family 'penalty' (known: walk-push, push-bisect, walk-speed, footsteps, footsteps-width, "
-                           "footsteps-turn, footsteps-fresh, footsteps-manoeuvre, kick, kick-long, kick-aim, "
+                           "footsteps-turn, footsteps-fresh, footsteps-manoeuvre, footsteps-manoeuvre-hard, kick, kick-long, kick-aim, "
                            "kick-distance, "
                            "dribble, moving-ball)"));
 }
@@ -401,6 +401,47 @@ TEST_CASE("footsteps-manoeuvre stops before it turns on the spot, turns one way,
   CHECK(records[0].params != records[1].params);
 }
 
+TEST_CASE("footsteps-manoeuvre-hard turns on the spot straight from a short moving step and restarts at a drawn length", "[engine]") {
+  const RangesFile ranges = RangesFile::parse(R"({"schema": "soccerbiped.eval-ranges/1", "footsteps-manoeuvre-hard": {
+      "duration": 16, "steps": 14, "draw": "manoeuvre", "length": [0.2, 0.3], "length_change": [-0.1, 0.1],
+      "width": [0.2, 0.2], "width_change": [0, 0], "walk_steps": [2, 2], "spot_steps": [2, 2],
+      "spot_turn": [0.2, 0.3], "spot_entry": [0.05, 0.08], "restart": [0.25, 0.3], "tolerance": 1.0}})",
+                                              "r.json");
+  const FamilyDef& family = find_family("footsteps-manoeuvre-hard");
+  BatchPlan plan;
+  plan.family = &family;
+  plan.backends = {builtin_backends().names().front()};
+  plan.trials = 2;
+  plan.jobs = 2;
+  plan.trial = family.configure(ranges.section("footsteps-manoeuvre-hard"), {});
+  const std::vector<TrialRecord> records = run_batch(plan, builtin_backends());
+  REQUIRE(records.size() == 2);
+  for (const TrialRecord& r : records) {
+    INFO("trial " << r.trial);
+    const auto& steps = r.params["plan"];
+    REQUIRE(steps.size() == 14);
+    int entries = 0, restarts = 0;
+    for (std::size_t k = 1; k < steps.size(); ++k) {
+      const double length = steps[k][0].get<double>(), turn = steps[k][2].get<double>();
+      const double before = steps[k - 1][0].get<double>(), turn_before = steps[k - 1][2].get<double>();
+      const bool spot = length == 0.0 && turn != 0.0, spot_before = before == 0.0 && turn_before != 0.0;
+      if (spot && !spot_before) {  // entered from a moving step of the drawn length, not from rest
+        CHECK(before >= 0.05);
+        CHECK(before <= 0.08);
+        ++entries;
+      }
+      if (!spot && spot_before) {  // the walk restarts at once at the drawn length
+        CHECK(length >= 0.25);
+        CHECK(length <= 0.3);
+        ++restarts;
+      }
+    }
+    CHECK(entries >= 2);  // walk 2, stop 2-3, spot 2: a cycle of 6-7 steps
+    CHECK(restarts >= 1);
+  }
+  CHECK(records[0].params != records[1].params);
+}
+
 TEST_CASE("footsteps-manoeuvre refuses an unknown draw and spot turns past the walk's per-step bound") {
   const auto configure = [](const std::string& section) {
     const RangesFile f = RangesFile::parse(
@@ -416,6 +457,12 @@ TEST_CASE("footsteps-manoeuvre refuses an unknown draw and spot turns past the w
                     Equals("r.json: /footsteps-manoeuvre/draw: must be wander, fresh or manoeuvre, got manouvre"));
   CHECK_THROWS_WITH(configure(R"("draw": "manoeuvre", "spot_turn": [0.2, 3.0])"),
                     Contains("/footsteps-manoeuvre/spot_turn"));
+  // A spot turn from a step longer than the rate would change the length past it.
+  CHECK_NOTHROW(configure(R"("draw": "manoeuvre", "spot_turn": [0.2, 0.39], "spot_entry": [0.05, 0.15])"));
+  CHECK_THROWS_WITH(configure(R"("draw": "manoeuvre", "spot_turn": [0.2, 0.39], "spot_entry": [0.05, 0.3])"),
+                    Contains("/footsteps-manoeuvre/spot_entry"));
+  CHECK_THROWS_WITH(configure(R"("draw": "manoeuvre", "spot_turn": [0.2, 0.39], "restart": [0.2, 0.9])"),
+                    Contains("/footsteps-manoeuvre/restart"));
 }
 
 TEST_CASE("footsteps rejects a fractional step count and a run too short for its steps") {
