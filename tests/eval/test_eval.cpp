@@ -159,6 +159,18 @@ std::vector<std::string> lines_of(const BatchPlan& plan) {
   return lines;
 }
 
+// Two trials of a real family on the first built engine, two at a time.
+std::vector<TrialRecord> two_trials(const std::string& family_name, const RangesFile& ranges) {
+  const FamilyDef& family = find_family(family_name);
+  BatchPlan plan;
+  plan.family = &family;
+  plan.trial = family.configure(ranges.section(family_name), {});
+  plan.backends = {builtin_backends().names().front()};
+  plan.trials = 2;
+  plan.jobs = 2;
+  return run_batch(plan, builtin_backends());
+}
+
 }  // namespace
 
 TEST_CASE("a batch gives the same records in trial order whatever the jobs and shards") {
@@ -286,14 +298,7 @@ TEST_CASE("a trial whose physics blows up is a failed record, and the batch goes
       "duration": 3.0, "push_start": [2.0, 2.0], "push_duration": [0.2, 0.2], "force": [100000, 100000],
       "direction_deg": [0, 0]}})",
                                             "r.json");
-  const FamilyDef& family = find_family("walk-push");
-  BatchPlan plan;
-  plan.family = &family;
-  plan.trial = family.configure(file.section("walk-push"), {});
-  plan.backends = {builtin_backends().names().front()};
-  plan.trials = 2;
-  plan.jobs = 2;
-  const std::vector<TrialRecord> records = run_batch(plan, builtin_backends());
+  const std::vector<TrialRecord> records = two_trials("walk-push", file);
   REQUIRE(records.size() == 2);
   for (const TrialRecord& r : records) {
     CHECK_FALSE(r.success);
@@ -363,14 +368,7 @@ TEST_CASE("footsteps-manoeuvre stops before it turns on the spot, turns one way,
       "width": [0.2, 0.2], "width_change": [0, 0], "turn": [-0.1, 0.1],
       "walk_steps": [1, 2], "spot_steps": [2, 3], "spot_turn": [0.2, 0.3], "tolerance": 1.0}})",
                                               "r.json");
-  const FamilyDef& family = find_family("footsteps-manoeuvre");
-  BatchPlan plan;
-  plan.family = &family;
-  plan.backends = {builtin_backends().names().front()};
-  plan.trials = 2;
-  plan.jobs = 2;
-  plan.trial = family.configure(ranges.section("footsteps-manoeuvre"), {});
-  const std::vector<TrialRecord> records = run_batch(plan, builtin_backends());
+  const std::vector<TrialRecord> records = two_trials("footsteps-manoeuvre", ranges);
   REQUIRE(records.size() == 2);
   for (const TrialRecord& r : records) {
     INFO("trial " << r.trial);
@@ -407,14 +405,7 @@ TEST_CASE("footsteps-manoeuvre-hard turns on the spot straight from a short movi
       "width": [0.2, 0.2], "width_change": [0, 0], "walk_steps": [2, 2], "spot_steps": [2, 2],
       "spot_turn": [0.2, 0.3], "spot_entry": [0.05, 0.08], "restart": [0.25, 0.3], "tolerance": 1.0}})",
                                               "r.json");
-  const FamilyDef& family = find_family("footsteps-manoeuvre-hard");
-  BatchPlan plan;
-  plan.family = &family;
-  plan.backends = {builtin_backends().names().front()};
-  plan.trials = 2;
-  plan.jobs = 2;
-  plan.trial = family.configure(ranges.section("footsteps-manoeuvre-hard"), {});
-  const std::vector<TrialRecord> records = run_batch(plan, builtin_backends());
+  const std::vector<TrialRecord> records = two_trials("footsteps-manoeuvre-hard", ranges);
   REQUIRE(records.size() == 2);
   for (const TrialRecord& r : records) {
     INFO("trial " << r.trial);
