@@ -331,18 +331,19 @@ TEST_CASE("ball-aware FEL learns ball steps and impacts apart and leaves a walk 
 
 TEST_CASE("the footstep dribble plays the ball with soft touches and keeps it close where taps launch it hard",
           "[scenario][soccer]") {
-  // A ball 1.5 m ahead, a goal 12 m beyond: the footstep dribble (on the
-  // footstep walk) scores with touches shaped by the swing-touch API; the
-  // walking-swing taps of the default dribble, in the same start, launch the
-  // ball harder (medians 2.3-3.3 m/s on the three engines against 1.8-1.9).
+  // The default dribble's start, a ball 1.5 m ahead and a goal 20 m beyond:
+  // the footstep dribble (on the footstep walk) scores with touches shaped by
+  // the swing-touch API; the walking-swing taps of the default dribble, in
+  // the same start, launch the ball harder (medians 1.8-1.9 m/s on the three
+  // engines against 2.3-3.3 m/s over 12 m).
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);
-  const ScenarioReport taps = run_scenario(dribble(backend, {1.5, 0.0}, {13.5, 0.0}), backends());
-  Scenario s = dribble(backend, {1.5, 0.0}, {13.5, 0.0});
+  const ScenarioReport taps = run_scenario(dribble(backend, {1.5, 0.0}, {21.5, 0.0}), backends());
+  Scenario s = dribble(backend, {1.5, 0.0}, {21.5, 0.0});
   s.character = human_feet_character();
   s.controller = capture_point_walk_controller(s.character);
   s.soccer = load_soccer_controller_file(SOCCERBIPED_SOURCE_DATA_DIR "/controllers/dribble_footstep.json");
-  s.duration = 40.0;
+  s.duration = 60.0;
   const ScenarioReport r = run_scenario(s, backends());
   CHECK_FALSE(r.fell);
   REQUIRE(r.goal);

@@ -139,6 +139,89 @@ TEST_CASE("footstep dribble: far off the way to go, the walker stops before it t
   CHECK(std::abs(wrap_angle(turning.footstep.yaw)) == Approx(def.spot_turn));
 }
 
+TEST_CASE("footstep dribble: the big turns on the spot come only from standing, and a started turn is finished") {
+  const FootstepDribbleDef def = shipped();
+  REQUIRE(def.turn_resume < def.turn_in_place);
+  const FootstepDribble planner(def, BallParams{});
+  // Ball and goal behind, the walker still moving on a short step (0.1 m):
+  // the step may be 0 m long, yet a spot turn straight from it is what the
+  // footstep walk does not land. It stops turning no more than a walking step.
+  DribbleSituation s = walking({-3.0, 0.0});
+  s.p_WAim = Eigen::Vector2d(-20.0, 0.0);
+  s.p_WSwing = Eigen::Vector2d(-0.1, 0.2);
+  const DribbleStep stopping = planner.plan(s);
+  CHECK(std::abs(in_stance_frame(s, stopping.footstep.p_W).x()) <= def.spot_length + 1e-9);
+  CHECK(std::abs(wrap_angle(stopping.footstep.yaw)) <= def.max_turn + 1e-9);
+  // Standing, the way to go off by less than turn_in_place but more than
+  // turn_resume: it goes on turning on the spot rather than walking off.
+  // (The point behind the ball, 3 m away at `off`, the ball's way along +y.)
+  auto standing_toward = [&](double off) {
+    DribbleSituation t = walking({0.0, 0.0});
+    t.p_WSwing = Eigen::Vector2d(0.0, 0.2);
+    const Eigen::Vector2d p_WBehind = Eigen::Vector2d(0.0, 0.1) + 3.0 * Eigen::Vector2d(std::cos(off), std::sin(off));
+    t.p_WBall = p_WBehind + Eigen::Vector2d(0.0, def.behind_distance);
+    t.p_WAim = t.p_WBall + Eigen::Vector2d(0.0, 20.0);
+    return t;
+  };
+  s = standing_toward(0.5 * (def.turn_resume + def.turn_in_place));
+  const DribbleStep turning = planner.plan(s);
+  CHECK(turning.kind == DribbleStep::Kind::kApproach);
+  CHECK(std::abs(in_stance_frame(s, turning.footstep.p_W).x()) <= def.spot_length + 1e-9);
+  CHECK(wrap_angle(turning.footstep.yaw) > def.max_turn);
+  // Within turn_resume it walks off.
+  s = standing_toward(0.5 * def.turn_resume);
+  const DribbleStep walking_off = planner.plan(s);
+  CHECK(walking_off.kind == DribbleStep::Kind::kApproach);
+  CHECK(in_stance_frame(s, walking_off.footstep.p_W).x() > def.spot_length);
+}
+
+TEST_CASE("footstep dribble: the approach picks the side of the ball from between the feet") {
+  const FootstepDribbleDef def = shipped();
+  const FootstepDribble planner(def, BallParams{});
+  // The ball's way runs along +y through x = 1; the walker stands level
+  // with it, facing away (-y), its feet straddling that line: the right foot
+  // at x = 0.9, the left at 1.12, so between them it is 1 cm right of the
+  // line. Going round, it heads for the same side whichever foot stands
+  // (from the stance foot it would flip with every step).
+  auto turn_for = [&](Side swing) {
+    const Eigen::Vector2d p_WRight(0.9, -0.5), p_WLeft(1.12, -0.5);
+    DribbleSituation s;
+    s.swing = swing;
+    s.p_WStance = swing == Side::kLeft ? p_WRight : p_WLeft;
+    s.p_WSwing = swing == Side::kLeft ? p_WLeft : p_WRight;
+    s.stance_yaw = -0.5 * M_PI;
+    s.step_time = 0.5;
+    s.p_WBall = Eigen::Vector2d(1.0, 0.0);
+    s.p_WAim = Eigen::Vector2d(1.0, 20.0);
+    const DribbleStep step = planner.plan(s);
+    REQUIRE(step.kind == DribbleStep::Kind::kApproach);
+    return wrap_angle(step.footstep.yaw - s.stance_yaw);
+  };
+  const double turn_left_swinging = turn_for(Side::kLeft), turn_right_swinging = turn_for(Side::kRight);
+  // The right side's point, 0.8 m to +x of behind the ball, is a left turn from facing -y.
+  CHECK(turn_left_swinging > 0.0);
+  CHECK(turn_right_swinging > 0.0);
+}
+
+TEST_CASE("footstep dribble: an approach step changes the width no more than the walk lands") {
+  const FootstepDribbleDef def = shipped();
+  const FootstepDribble planner(def, BallParams{});
+  // The last step landed 0.3 m wide; the ball lies well off to the left, out
+  // of line and reach: an approach step, whose lane spacing is step_width,
+  // narrows toward it by at most max_width_change.
+  DribbleSituation s = walking({3.0, 2.0});
+  s.p_WSwing = Eigen::Vector2d(-0.35, 0.3);
+  s.p_WAim = Eigen::Vector2d(20.0, 2.0);
+  const DribbleStep step = planner.plan(s);
+  REQUIRE(step.kind == DribbleStep::Kind::kApproach);
+  const double frame = 0.5 * wrap_angle(step.footstep.yaw - s.stance_yaw);
+  const Eigen::Vector2d rel = in_stance_frame(s, step.footstep.p_W);
+  const double outward = rel.dot(Eigen::Vector2d(-std::sin(frame), std::cos(frame)));  // the left foot swings
+  CHECK(outward >= 0.3 - def.max_width_change - 1e-9);
+  CHECK(outward <= 0.3 + def.max_width_change + 1e-9);
+  REQUIRE(def.step_width < 0.3 - def.max_width_change);  // what it would take unbounded
+}
+
 TEST_CASE("footstep dribble: the skill file names every field, and bad values are refused with their path") {
   std::vector<std::string> missing;
   const std::string path = SOCCERBIPED_SOURCE_DATA_DIR "/controllers/dribble_footstep.json";
@@ -153,4 +236,7 @@ TEST_CASE("footstep dribble: the skill file names every field, and bad values ar
                         R"({"schema": "soccerbiped.soccer/1", "footstep_dribble": {"toe_speed_range": [1.8, 0.6]}})",
                         "mine.json"),
                     Catch::Contains("/footstep_dribble/toe_speed_range"));
+  CHECK_THROWS_WITH(
+      parse_soccer_controller(R"({"schema": "soccerbiped.soccer/1", "footstep_dribble": {"turn_resume": -0.1}})", "mine.json"),
+      Catch::Contains("/footstep_dribble/turn_resume"));
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "soccerbiped/model/heading.hpp"
 #include "soccerbiped/soccer/ball_prediction.hpp"
@@ -12,6 +13,11 @@ namespace {
 Eigen::Vector2d unit(double heading) { return {std::cos(heading), std::sin(heading)}; }
 Eigen::Vector2d left_of(double heading) { return {-std::sin(heading), std::cos(heading)}; }
 double side_sign(Side swing) { return swing == Side::kLeft ? 1.0 : -1.0; }
+// Between the feet, about under the pelvis: where the walker "is" for
+// directions. From a stance foot they would swing with every step.
+Eigen::Vector2d body_of(const DribbleSituation& s) { return 0.5 * (s.p_WStance + s.p_WSwing); }
+// The footstep walk lands within ~3 cm: a last step that short was a step on the spot.
+constexpr double kLandingTolerance = 0.03;
 
 }  // namespace
 
@@ -76,6 +82,39 @@ Eigen::Vector2d FootstepDribble::within(const Eigen::Vector2d& p_WWanted, const 
   return s.p_WStance + forward * unit(frame) + sign * outward * left_of(frame);
 }
 
+bool FootstepDribble::path_hits(const Eigen::Vector2d& p_WLanding, double yaw, const Eigen::Vector2d& p_WBall,
+                                const DribbleSituation& s) const {
+  // The swing ankle runs about straight from where it starts.
+  constexpr int kSamples = 10;
+  for (int i = 1; i <= kSamples; ++i)
+    if (sole_hits(s.p_WSwing + (p_WLanding - s.p_WSwing) * (static_cast<double>(i) / kSamples), yaw, p_WBall))
+      return true;
+  return false;
+}
+
+Eigen::Vector2d FootstepDribble::walkable(const Eigen::Vector2d& p_WCleared, double yaw, const Eigen::Vector2d& p_WBall,
+                                          const DribbleSituation& s, double turn, const Bounds& b) const {
+  // Clearing the ball may have moved the landing out of the bounds, and a
+  // step the walk does not land is a fall: take the clear landing within
+  // the bounds nearest to it, and only when there is none the one outside.
+  const Eigen::Vector2d p_WIn = within(p_WCleared, s, turn, b);
+  if (!path_hits(p_WIn, yaw, p_WBall, s)) return p_WIn;
+  constexpr int kGrid = 8;
+  const double frame = s.stance_yaw + 0.5 * turn;
+  const double sign = side_sign(s.swing);
+  std::optional<Eigen::Vector2d> best;
+  for (int i = 0; i <= kGrid; ++i) {
+    for (int j = 0; j <= kGrid; ++j) {
+      const double forward = b.forward.x() + (b.forward.y() - b.forward.x()) * i / kGrid;
+      const double outward = b.outward.x() + (b.outward.y() - b.outward.x()) * j / kGrid;
+      const Eigen::Vector2d p = s.p_WStance + forward * unit(frame) + sign * outward * left_of(frame);
+      if (path_hits(p, yaw, p_WBall, s)) continue;
+      if (!best || (p - p_WIn).squaredNorm() < (*best - p_WIn).squaredNorm()) best = p;
+    }
+  }
+  return best ? *best : p_WCleared;
+}
+
 bool FootstepDribble::sole_hits(const Eigen::Vector2d& p_WAnkle, double yaw, const Eigen::Vector2d& p_WBall) const {
   const Eigen::Vector2d rel = p_WBall - p_WAnkle;
   const double along = rel.dot(unit(yaw));
@@ -91,11 +130,7 @@ Eigen::Vector2d FootstepDribble::clear_of_ball(const Eigen::Vector2d& p_WLanding
   // The sole, heel to toe along the foot and its half width across, kept
   // clear of the ball by a margin, where it lands and on its way there (the
   // swing ankle runs about straight from where it starts).
-  constexpr int kSamples = 10;
-  bool hits = false;
-  for (int i = 1; i <= kSamples && !hits; ++i)
-    hits = sole_hits(s.p_WSwing + (p_WLanding - s.p_WSwing) * (static_cast<double>(i) / kSamples), yaw, p_WBall);
-  if (!hits) return p_WLanding;
+  if (!path_hits(p_WLanding, yaw, p_WBall, s)) return p_WLanding;
   // Land short of the ball if the step may be that short...
   const Eigen::Vector2d f = unit(yaw);
   const double reach = ball_.radius + def_.foot_clearance;
@@ -144,7 +179,8 @@ void FootstepDribble::line_up(const DribbleSituation& s, double aim, double behi
   out->kind = DribbleStep::Kind::kLineUp;
   out->footstep.yaw = s.stance_yaw + turn;
   const Eigen::Vector2d wanted = s.p_WStance + (to_touch / k) * unit(frame) + lateral * left_of(frame);
-  out->footstep.p_W = clear_of_ball(within(wanted, s, turn, b), out->footstep.yaw, p_WBallNext, s, b);
+  const Eigen::Vector2d p_WCleared = clear_of_ball(within(wanted, s, turn, b), out->footstep.yaw, p_WBallNext, s, b);
+  out->footstep.p_W = walkable(p_WCleared, out->footstep.yaw, p_WBallNext, s, turn, b);
 }
 
 void FootstepDribble::approach(const DribbleSituation& s, const Eigen::Vector2d& p_WBall, double aim,
@@ -153,21 +189,26 @@ void FootstepDribble::approach(const DribbleSituation& s, const Eigen::Vector2d&
   // or ahead of it, first to one beside it on the walker's side. Far off the
   // way to go, the walker stops and turns on the spot (the footstep walk
   // turns no tighter than ~2 m while walking).
-  const Eigen::Vector2d rel = s.p_WStance - p_WBall;
+  const Eigen::Vector2d rel = body_of(s) - p_WBall;
   const double along = rel.dot(unit(aim)), cross = rel.dot(left_of(aim));
   Eigen::Vector2d p_WGoal = p_WBall - def_.behind_distance * unit(aim);
   if (along > -def_.behind_distance + def_.side_pass_switch)
     p_WGoal += (cross >= 0.0 ? 1.0 : -1.0) * def_.side_pass * left_of(aim);
-  const Eigen::Vector2d to_goal = p_WGoal - s.p_WStance;
+  const Eigen::Vector2d to_goal = p_WGoal - body_of(s);
   const double distance = to_goal.norm();
   const double face = distance > def_.arrive_distance ? std::atan2(to_goal.y(), to_goal.x()) : aim;
   const double error = wrap_angle(face - s.stance_yaw);
   const Bounds b = bounds(s, def_.step_length_range.y());
-  // Stop to turn, or walk on (slower near the point).
-  const bool stop = std::abs(error) > def_.turn_in_place;
+  // Stop to turn, or walk on (slower near the point). A walker already
+  // turning on the spot finishes the turn (to within turn_resume): walking
+  // off after one spot step would stop it again a step later.
+  const bool standing = std::abs(b.last_length) <= def_.spot_length + kLandingTolerance;
+  const bool stop = std::abs(error) > (standing ? def_.turn_resume : def_.turn_in_place);
   const double wanted_length = stop ? 0.0 : std::min(def_.step_length_range.y(), 0.5 * distance);
   const double length = std::clamp(wanted_length, b.forward.x(), b.forward.y());
-  const bool on_spot = length <= def_.spot_length;
+  // The big turns only from standing: a spot turn straight from a moving step
+  // is what the footstep walk does not land (footsteps-manoeuvre-hard).
+  const bool on_spot = length <= def_.spot_length && standing;
   const double max_turn = on_spot ? def_.spot_turn : def_.max_turn;
   const double turn = std::clamp(error, -max_turn, max_turn);
   const double frame = s.stance_yaw + 0.5 * turn;
@@ -175,7 +216,8 @@ void FootstepDribble::approach(const DribbleSituation& s, const Eigen::Vector2d&
   out->footstep.yaw = s.stance_yaw + turn;
   const Eigen::Vector2d p_WLanding =
       s.p_WStance + length * unit(frame) + side_sign(s.swing) * def_.step_width * left_of(frame);
-  out->footstep.p_W = clear_of_ball(p_WLanding, out->footstep.yaw, p_WBall, s, b);
+  const Eigen::Vector2d p_WCleared = clear_of_ball(p_WLanding, out->footstep.yaw, p_WBall, s, b);
+  out->footstep.p_W = walkable(p_WCleared, out->footstep.yaw, p_WBall, s, turn, b);
 }
 
 DribbleStep FootstepDribble::plan(const DribbleSituation& s) const {

@@ -107,6 +107,7 @@ const Fields<FootstepDribbleDef>& footstep_dribble_fields() {
       {"side_pass_switch", &F::side_pass_switch, C::kNonNegative},
       {"arrive_distance", &F::arrive_distance, C::kPositive}, {"turn_in_place", &F::turn_in_place, C::kPositive},
       {"spot_turn", &F::spot_turn, C::kNonNegative}, {"spot_length", &F::spot_length, C::kNonNegative},
+      {"turn_resume", &F::turn_resume, C::kNonNegative},
       {"shot_distance", &F::shot_distance, C::kNonNegative}, {"shot_extra", &F::shot_extra, C::kNonNegative}};
   return f;
 }

@@ -10,7 +10,8 @@
 ///   line-up: behind the ball on its line, the steps to the touch share the
 ///            way evenly, the ball foot in the ball's lane
 ///   approach: straight to a point behind the ball (beside it first when
-///            level with it or ahead), stopping to turn on the spot
+///            level with it or ahead), stopping to turn on the spot; the
+///            directions from between the feet, spot turns only from standing
 ///
 /// Every step stays within what the footstep walk is measured to land: its
 /// length and width near the last step's, its turn bounded. Everything is in
@@ -80,6 +81,13 @@ class FootstepDribble {
   /// short, aside) until the sole keeps clear of the ball.
   Eigen::Vector2d clear_of_ball(const Eigen::Vector2d& p_WLanding, double yaw, const Eigen::Vector2d& p_WBall,
                                 const DribbleSituation& s, const Bounds& b) const;
+  /// Whether the sole meets the ball where it lands at `p_WLanding` or on its way there.
+  bool path_hits(const Eigen::Vector2d& p_WLanding, double yaw, const Eigen::Vector2d& p_WBall,
+                 const DribbleSituation& s) const;
+  /// The landing within `b` nearest to `p_WCleared` (clear_of_ball's) whose
+  /// sole keeps clear of the ball; `p_WCleared` itself when there is none.
+  Eigen::Vector2d walkable(const Eigen::Vector2d& p_WCleared, double yaw, const Eigen::Vector2d& p_WBall,
+                           const DribbleSituation& s, double turn, const Bounds& b) const;
   void touch(const Eigen::Vector2d& p_WBall, double direction, double v_toe, DribbleStep* out) const;
   void line_up(const DribbleSituation& s, double aim, double behind, DribbleStep* out) const;
   void approach(const DribbleSituation& s, const Eigen::Vector2d& p_WBall, double aim, DribbleStep* out) const;

@@ -154,9 +154,10 @@ struct FootstepDribbleDef {
   /// within arrive_distance [m]. Off the way by more than turn_in_place
   /// [rad] it stops and turns on the spot, spot_turn a step once its steps
   /// are at most spot_length long (the footstep walk turns on the spot, not
-  /// tighter than ~2 m while walking) [rad], [m].
+  /// tighter than ~2 m while walking) [rad], [m], until it is within
+  /// turn_resume of the way [rad].
   double behind_distance = 1.0, side_pass = 0.8, side_pass_switch = 0.3, arrive_distance = 0.3;
-  double turn_in_place = 0.5, spot_turn = 0.39, spot_length = 0.05;
+  double turn_in_place = 0.5, spot_turn = 0.39, spot_length = 0.05, turn_resume = 0.15;
   /// Within shot_distance of the aim point a touch sends the ball past it by shot_extra [m].
   double shot_distance = 3.0, shot_extra = 1.5;
 };
