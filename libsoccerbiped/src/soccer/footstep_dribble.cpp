@@ -79,7 +79,13 @@ Eigen::Vector2d FootstepDribble::within(const Eigen::Vector2d& p_WWanted, const 
   const double sign = side_sign(s.swing);
   const double forward = std::clamp(rel.dot(unit(frame)), b.forward.x(), b.forward.y());
   const double outward = std::clamp(sign * rel.dot(left_of(frame)), b.outward.x(), b.outward.y());
-  return s.p_WStance + forward * unit(frame) + sign * outward * left_of(frame);
+  return landing_at(s, turn, forward, outward);
+}
+
+Eigen::Vector2d FootstepDribble::landing_at(const DribbleSituation& s, double turn, double forward,
+                                            double outward) const {
+  const double frame = s.stance_yaw + 0.5 * turn;
+  return s.p_WStance + forward * unit(frame) + side_sign(s.swing) * outward * left_of(frame);
 }
 
 bool FootstepDribble::path_hits(const Eigen::Vector2d& p_WLanding, double yaw, const Eigen::Vector2d& p_WBall,
@@ -100,14 +106,12 @@ Eigen::Vector2d FootstepDribble::walkable(const Eigen::Vector2d& p_WCleared, dou
   const Eigen::Vector2d p_WIn = within(p_WCleared, s, turn, b);
   if (!path_hits(p_WIn, yaw, p_WBall, s)) return p_WIn;
   constexpr int kGrid = 8;
-  const double frame = s.stance_yaw + 0.5 * turn;
-  const double sign = side_sign(s.swing);
   std::optional<Eigen::Vector2d> best;
   for (int i = 0; i <= kGrid; ++i) {
     for (int j = 0; j <= kGrid; ++j) {
       const double forward = b.forward.x() + (b.forward.y() - b.forward.x()) * i / kGrid;
       const double outward = b.outward.x() + (b.outward.y() - b.outward.x()) * j / kGrid;
-      const Eigen::Vector2d p = s.p_WStance + forward * unit(frame) + sign * outward * left_of(frame);
+      const Eigen::Vector2d p = landing_at(s, turn, forward, outward);
       if (path_hits(p, yaw, p_WBall, s)) continue;
       if (!best || (p - p_WIn).squaredNorm() < (*best - p_WIn).squaredNorm()) best = p;
     }
@@ -211,11 +215,9 @@ void FootstepDribble::approach(const DribbleSituation& s, const Eigen::Vector2d&
   const bool on_spot = length <= def_.spot_length && standing;
   const double max_turn = on_spot ? def_.spot_turn : def_.max_turn;
   const double turn = std::clamp(error, -max_turn, max_turn);
-  const double frame = s.stance_yaw + 0.5 * turn;
   out->kind = DribbleStep::Kind::kApproach;
   out->footstep.yaw = s.stance_yaw + turn;
-  const Eigen::Vector2d p_WLanding =
-      s.p_WStance + length * unit(frame) + side_sign(s.swing) * def_.step_width * left_of(frame);
+  const Eigen::Vector2d p_WLanding = landing_at(s, turn, length, def_.step_width);
   const Eigen::Vector2d p_WCleared = clear_of_ball(p_WLanding, out->footstep.yaw, p_WBall, s, b);
   out->footstep.p_W = walkable(p_WCleared, out->footstep.yaw, p_WBall, s, turn, b);
 }

@@ -72,6 +72,8 @@ class FootstepDribble {
   /// The landing nearest `p_WWanted` within `b`, in the frame of the stance yaw plus half of `turn`.
   Eigen::Vector2d within(const Eigen::Vector2d& p_WWanted, const DribbleSituation& s, double turn,
                          const Bounds& b) const;
+  /// The landing `forward` ahead and `outward` to the swing side, in the frame of the stance yaw plus half of `turn` [m].
+  Eigen::Vector2d landing_at(const DribbleSituation& s, double turn, double forward, double outward) const;
   bool inside(const Eigen::Vector2d& p_W, const DribbleSituation& s, double turn, const Bounds& b) const;
   /// A turn toward `heading` [rad], at most max_turn.
   double turn_toward(double heading, const DribbleSituation& s) const;
