@@ -204,7 +204,7 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
     --fel off --fel-load ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_walk.json)
   set(_e soccerbiped-eval)
   set(_wp run --family walk-push --trials 2)
-  sb_cli_test("eval: unknown family" ${_e} 2 "unknown family 'dribbel' \\(known: walk-push, push-bisect, walk-speed, footsteps, footsteps-width, footsteps-turn, footsteps-fresh, footsteps-manoeuvre, footsteps-manoeuvre-hard, kick, kick-long, kick-aim, kick-distance, dribble, moving-ball\\)"
+  sb_cli_test("eval: unknown family" ${_e} 2 "unknown family 'dribbel' \\(known: walk-push, push-bisect, walk-speed, footsteps, footsteps-width, footsteps-turn, footsteps-fresh, footsteps-manoeuvre, footsteps-manoeuvre-hard, footsteps-aside, kick, kick-long, kick-aim, kick-distance, dribble, moving-ball\\)"
     run --family dribbel --trials 2)
   sb_cli_test("eval: unknown contact model" ${_e} 2 "--contact: springs: unknown contact model"
     run --family kick --trials 1 --contact springs)

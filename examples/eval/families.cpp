@@ -5,7 +5,7 @@
 namespace soccerbiped::eval {
 
 const std::vector<FamilyDef>& families() {
-  static const std::vector<FamilyDef> all = {walk_push_family(), push_bisect_family(), walk_speed_family(), footsteps_family(), footsteps_width_family(), footsteps_turn_family(), footsteps_fresh_family(), footsteps_manoeuvre_family(), footsteps_manoeuvre_hard_family(), kick_family(), kick_long_family(), kick_aim_family(),
+  static const std::vector<FamilyDef> all = {walk_push_family(), push_bisect_family(), walk_speed_family(), footsteps_family(), footsteps_width_family(), footsteps_turn_family(), footsteps_fresh_family(), footsteps_manoeuvre_family(), footsteps_manoeuvre_hard_family(), footsteps_aside_family(), kick_family(), kick_long_family(), kick_aim_family(),
                                              kick_distance_family(), dribble_family(), moving_ball_family()};
   return all;
 }

@@ -26,6 +26,7 @@ FamilyDef footsteps_turn_family();
 FamilyDef footsteps_fresh_family();
 FamilyDef footsteps_manoeuvre_family();
 FamilyDef footsteps_manoeuvre_hard_family();
+FamilyDef footsteps_aside_family();
 /// The soccer skills (soccer_families.cpp): a penalty kick from a random start,
 /// an open-field kick of a commanded distance, a dribble, a rolling ball.
 FamilyDef kick_family();

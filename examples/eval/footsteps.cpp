@@ -9,7 +9,9 @@
 // footsteps-turn (turning plans), footsteps-fresh (every step drawn afresh),
 // footsteps-manoeuvre (walk, stop, turn on the spot, walk again: the steps a
 // planner asks to get round a ball), footsteps-manoeuvre-hard (the spot turns
-// entered from a short moving step, the walk restarted at a drawn length).
+// entered from a short moving step, the walk restarted at a drawn length),
+// footsteps-aside (walk, stop, step sideways or backward, walk again: the
+// steps that would go round a ball facing the aim).
 
 #include <algorithm>
 #include <cmath>
@@ -34,7 +36,7 @@ constexpr double kNaturalLength = 0.385;
 constexpr double kNaturalWidth = 0.2;
 constexpr int kMaxSteps = 200;
 
-enum class Draw { kWander, kFresh, kManoeuvre };
+enum class Draw { kWander, kFresh, kManoeuvre, kAside };
 
 struct FootstepRanges {
   double duration = 0.0;
@@ -49,6 +51,11 @@ struct FootstepRanges {
   // [m], so the spot turn starts from a moving step, and the walk after it
   // restarting at a length drawn from restart [m]. Empty: stop to rest, restart at the rate.
   std::optional<Range> spot_entry, restart;
+  // aside: after each stop, either aside_steps steps sideways on the spot
+  // (a wide step from aside_width and a narrow one from narrow_width [m] by
+  // turns, wide first or second: one way or the other) or back_steps steps
+  // of a length from back_length [m] (< 0), drawn even odds.
+  Range aside_steps, aside_width, narrow_width, back_steps, back_length;
   double tolerance = 0.0;    // [m]
 };
 
@@ -86,6 +93,44 @@ void draw_manoeuvres(const FootstepRanges& g, TrialRng& rng, Scenario* s) {
   }
 }
 
+// An aside plan: walk (as a manoeuvre does), stop at the rate, then step
+// sideways or backward from standing, and walk again from standing; at the
+// end, stop.
+void draw_asides(const FootstepRanges& g, TrialRng& rng, Scenario* s) {
+  const double rate = g.length_change.upper;
+  const double width = std::clamp(kNaturalWidth, g.width.lower, g.width.upper);
+  double length = std::clamp(kNaturalLength, g.length.lower, g.length.upper);
+  const auto add = [&](double l, double w) {
+    if (static_cast<int>(s->footstep_plan.size()) < g.steps) s->footstep_plan.emplace_back(l, w);
+  };
+  const auto count = [&](const Range& r) { return static_cast<int>(std::lround(rng.uniform(r.lower, r.upper))); };
+  while (static_cast<int>(s->footstep_plan.size()) < g.steps) {
+    const double wanted = rng.uniform(g.length.lower, g.length.upper);
+    const int walking = count(g.walk_steps);
+    for (int k = 0; k < walking; ++k) add(length = std::clamp(wanted, length - rate, length + rate), width);
+    while (length > 0.0) add(length = std::max(0.0, length - rate), width);
+    if (rng.uniform(0.0, 1.0) < 0.5) {
+      const bool wide_first = rng.uniform(0.0, 1.0) < 0.5;
+      const double wide = rng.uniform(g.aside_width.lower, g.aside_width.upper);
+      const double narrow = rng.uniform(g.narrow_width.lower, g.narrow_width.upper);
+      const int n = count(g.aside_steps);
+      for (int k = 0; k < n; ++k) add(0.0, (k % 2 == 0) == wide_first ? wide : narrow);
+    } else {
+      const double back = rng.uniform(g.back_length.lower, g.back_length.upper);
+      const int n = count(g.back_steps);
+      for (int k = 0; k < n; ++k) add(back, width);
+    }
+    add(0.0, width);  // the feet together again before the walk restarts
+  }
+  // The plan ends standing, its last steps slowing to a stop at the rate:
+  // the free walk after a plan is not what this family measures.
+  const int stopping = std::min(g.steps, static_cast<int>(std::ceil(g.length.upper / rate - 1e-9)) + 1);
+  s->footstep_plan.resize(static_cast<std::size_t>(g.steps - stopping));
+  length = s->footstep_plan.empty() ? kNaturalLength : std::max(0.0, s->footstep_plan.back().x());
+  while (static_cast<int>(s->footstep_plan.size()) < g.steps)
+    s->footstep_plan.emplace_back(length = std::max(0.0, length - rate), width);
+}
+
 // A wandering plan (each step's length and width moved by a draw, held in
 // range) or a fresh one (each drawn anew), turning by a draw if `turn` is set.
 void draw_steps(const FootstepRanges& g, TrialRng& rng, Scenario* s) {
@@ -115,6 +160,8 @@ TrialResult run_trial(const FootstepRanges& g, const TrialInput& in) {
   s.blow_up_is_error = false;  // a blown-up trial is recorded as a failure; the batch goes on
   if (g.draw == Draw::kManoeuvre)
     draw_manoeuvres(g, *in.rng, &s);
+  else if (g.draw == Draw::kAside)
+    draw_asides(g, *in.rng, &s);
   else
     draw_steps(g, *in.rng, &s);
   in.overrides->apply(&s);
@@ -168,7 +215,8 @@ TrialResult run_trial(const FootstepRanges& g, const TrialInput& in) {
 
 TrialFn configure(const RangesSection& s, const RunSettings& settings) {
   s.allow_only({"duration", "steps", "draw", "length", "length_change", "width", "width_change", "turn", "walk_steps",
-                "spot_steps", "spot_turn", "spot_entry", "restart", "tolerance"});
+                "spot_steps", "spot_turn", "spot_entry", "restart", "aside_steps", "aside_width", "narrow_width",
+                "back_steps", "back_length", "tolerance"});
   FootstepRanges g;
   g.duration = settings.duration ? *settings.duration : s.positive("duration");
   const double steps = s.number("steps");
@@ -179,17 +227,29 @@ TrialFn configure(const RangesSection& s, const RunSettings& settings) {
   g.length = s.range("length", kMinFootstepLength, kMaxFootstepLength);
   g.width = s.range("width", kMinFootstepWidth, kMaxFootstepWidth);
   const std::string draw = s.has("draw") ? s.text("draw") : "wander";
-  if (draw != "wander" && draw != "fresh" && draw != "manoeuvre")
-    s.fail("draw", fmt::format("must be wander, fresh or manoeuvre, got {}", draw));
-  g.draw = draw == "fresh" ? Draw::kFresh : draw == "manoeuvre" ? Draw::kManoeuvre : Draw::kWander;
+  if (draw != "wander" && draw != "fresh" && draw != "manoeuvre" && draw != "aside")
+    s.fail("draw", fmt::format("must be wander, fresh, manoeuvre or aside, got {}", draw));
+  g.draw = draw == "fresh"       ? Draw::kFresh
+           : draw == "manoeuvre" ? Draw::kManoeuvre
+           : draw == "aside"     ? Draw::kAside
+                                 : Draw::kWander;
   if (g.draw != Draw::kFresh) {
     g.length_change = s.range("length_change", -0.5, 0.5);
     g.width_change = s.range("width_change", -0.3, 0.3);
   }
-  if (g.draw == Draw::kManoeuvre) {
+  if (g.draw == Draw::kManoeuvre || g.draw == Draw::kAside) {
     if (!(g.length_change.upper > 0.0)) s.fail("length_change", "a manoeuvre's upper bound (its rate) must be > 0");
     if (!(g.length.lower >= 0.0)) s.fail("length", "a manoeuvre walks forward: the lower bound must be >= 0");
     g.walk_steps = s.range("walk_steps", 1.0, 20.0);
+  }
+  if (g.draw == Draw::kAside) {
+    g.aside_steps = s.range("aside_steps", 1.0, 20.0);
+    g.aside_width = s.range("aside_width", kMinFootstepWidth, kMaxFootstepWidth);
+    g.narrow_width = s.range("narrow_width", kMinFootstepWidth, kMaxFootstepWidth);
+    g.back_steps = s.range("back_steps", 1.0, 20.0);
+    g.back_length = s.range("back_length", kMinFootstepLength, 0.0);
+  }
+  if (g.draw == Draw::kManoeuvre) {
     g.spot_steps = s.range("spot_steps", 1.0, 20.0);
     g.spot_turn = s.range("spot_turn", 0.0, kMaxFootstepTurn);
     // A spot turn is a step of length 0: the step before it may be no longer than the rate.
@@ -264,6 +324,10 @@ FamilyDef footsteps_fresh_family() {
 FamilyDef footsteps_manoeuvre_family() {
   return footsteps_family("footsteps-manoeuvre",
                           "a run of footsteps that walks, stops, turns on the spot and walks again");
+}
+FamilyDef footsteps_aside_family() {
+  return footsteps_family("footsteps-aside",
+                          "a run of footsteps that walks, stops, steps sideways or backward and walks again");
 }
 FamilyDef footsteps_manoeuvre_hard_family() {
   return footsteps_family("footsteps-manoeuvre-hard",

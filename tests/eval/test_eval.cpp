@@ -119,7 +119,8 @@ TEST_CASE("ranges errors name the file, the JSON path and the reason") {
                     Equals("/no/such/ranges.json: cannot open file for reading"));
   CHECK_THROWS_WITH(find_family("penalty"),
                     Equals("--family: unknown family 'penalty' (known: walk-push, push-bisect, walk-speed, footsteps, footsteps-width, "
-                           "footsteps-turn, footsteps-fresh, footsteps-manoeuvre, footsteps-manoeuvre-hard, kick, kick-long, kick-aim, "
+                           "footsteps-turn, footsteps-fresh, footsteps-manoeuvre, footsteps-manoeuvre-hard, footsteps-aside, kick, "
+                           "kick-long, kick-aim, "
                            "kick-distance, "
                            "dribble, moving-ball)"));
 }
@@ -433,6 +434,48 @@ TEST_CASE("footsteps-manoeuvre-hard turns on the spot straight from a short movi
   CHECK(records[0].params != records[1].params);
 }
 
+TEST_CASE("footsteps-aside steps sideways one way or backward from standing, and walks again", "[engine]") {
+  const RangesFile ranges = RangesFile::parse(R"({"schema": "soccerbiped.eval-ranges/1", "footsteps-aside": {
+      "duration": 30, "steps": 30, "draw": "aside", "length": [0.2, 0.3], "length_change": [-0.1, 0.1],
+      "width": [0.2, 0.2], "width_change": [0, 0], "walk_steps": [2, 2], "aside_steps": [3, 3],
+      "aside_width": [0.3, 0.34], "narrow_width": [0.12, 0.14], "back_steps": [2, 2], "back_length": [-0.15, -0.1],
+      "tolerance": 1.0}})",
+                                              "r.json");
+  const std::vector<TrialRecord> records = two_trials("footsteps-aside", ranges);
+  REQUIRE(records.size() == 2);
+  int asides = 0, backs = 0;
+  for (const TrialRecord& r : records) {
+    INFO("trial " << r.trial);
+    const auto& steps = r.params["plan"];
+    REQUIRE(steps.size() == 30);
+    for (std::size_t k = 1; k < steps.size(); ++k) {
+      const double length = steps[k][0].get<double>(), width = steps[k][1].get<double>();
+      const double before = steps[k - 1][0].get<double>(), width_before = steps[k - 1][1].get<double>();
+      if (length < 0.0) {  // a back step comes from standing or another back step, at its drawn length
+        CHECK(length >= -0.15);
+        CHECK(length <= -0.1);
+        CHECK(before <= 0.0);
+        ++backs;
+      }
+      if (width != 0.2) {  // a side step is on the spot, wide and narrow by turns, from standing
+        CHECK(length == 0.0);
+        CHECK(before <= 0.0);
+        const bool wide = width >= 0.3 && width <= 0.34, narrow = width >= 0.12 && width <= 0.14;
+        CHECK((wide || narrow));
+        if (width_before != 0.2) CHECK((width_before >= 0.3) != wide);
+        ++asides;
+      }
+      if (length > 0.0 && before <= 0.0) CHECK(length <= 0.1);  // the walk restarts at the rate
+      if (length >= 0.0 && before > 0.0) CHECK(length >= before - 0.1 - 1e-12);  // and slows at it
+    }
+    CHECK(steps.back()[0].get<double>() == 0.0);  // the plan ends standing
+  }
+  // Two trials of 3-4 cycles with even odds: both kinds come up.
+  CHECK(asides >= 3);
+  CHECK(backs >= 2);
+  CHECK(records[0].params != records[1].params);
+}
+
 TEST_CASE("footsteps-manoeuvre refuses an unknown draw and spot turns past the walk's per-step bound") {
   const auto configure = [](const std::string& section) {
     const RangesFile f = RangesFile::parse(
@@ -445,7 +488,7 @@ TEST_CASE("footsteps-manoeuvre refuses an unknown draw and spot turns past the w
   };
   CHECK_NOTHROW(configure(R"("draw": "manoeuvre", "spot_turn": [0.2, 0.39])"));
   CHECK_THROWS_WITH(configure(R"("draw": "manouvre", "spot_turn": [0.2, 0.39])"),
-                    Equals("r.json: /footsteps-manoeuvre/draw: must be wander, fresh or manoeuvre, got manouvre"));
+                    Equals("r.json: /footsteps-manoeuvre/draw: must be wander, fresh, manoeuvre or aside, got manouvre"));
   CHECK_THROWS_WITH(configure(R"("draw": "manoeuvre", "spot_turn": [0.2, 3.0])"),
                     Contains("/footsteps-manoeuvre/spot_turn"));
   // A spot turn from a step longer than the rate would change the length past it.
