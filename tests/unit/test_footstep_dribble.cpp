@@ -222,6 +222,86 @@ TEST_CASE("footstep dribble: an approach step changes the width no more than the
   REQUIRE(def.step_width < 0.3 - def.max_width_change);  // what it would take unbounded
 }
 
+namespace {
+
+// The shipped file with stepping round switched on (round_distance > 0) and
+// the line-up cone narrowed to a lane, as measured in experiments.md.
+FootstepDribbleDef stepping_round() {
+  FootstepDribbleDef def = shipped();
+  def.round_distance = 1.0;
+  def.round_side_length = 0.0;
+  def.round_width_range = {0.12, 0.3};
+  def.round_behind = 0.7;
+  def.line_tolerance = 0.14;
+  def.line_growth = 0.05;
+  return def;
+}
+
+// Standing facing +x, the feet side by side 0.2 m apart about the origin;
+// `swing` is the foot about to swing.
+DribbleSituation standing(Side swing, const Eigen::Vector2d& ball, const Eigen::Vector2d& aim) {
+  DribbleSituation s;
+  const Eigen::Vector2d p_WLeft(0.0, 0.1), p_WRight(0.0, -0.1);
+  s.swing = swing;
+  s.p_WStance = swing == Side::kLeft ? p_WRight : p_WLeft;
+  s.p_WSwing = swing == Side::kLeft ? p_WLeft : p_WRight;
+  s.step_time = 0.5;
+  s.p_WBall = ball;
+  s.p_WAim = aim;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("footstep dribble: stepping round, a walker behind the ball and off its line steps aside facing the aim") {
+  const FootstepDribbleDef def = stepping_round();
+  const FootstepDribble planner(def, BallParams{});
+  // The ball 1 m ahead and 0.6 m to the right, its way along +x: the walker
+  // faces the aim already and steps right, toward the ball's line, on the
+  // spot: the right foot wide, the left one narrow.
+  const Eigen::Vector2d ball(1.0, -0.6), aim(20.0, -0.6);
+  const DribbleStep right = planner.plan(standing(Side::kRight, ball, aim));
+  const DribbleStep left = planner.plan(standing(Side::kLeft, ball, aim));
+  for (const DribbleStep* step : {&right, &left}) {
+    CHECK(step->kind == DribbleStep::Kind::kApproach);
+    CHECK(wrap_angle(step->footstep.yaw) == Approx(0.0).margin(1e-9));  // no turn
+    CHECK(step->footstep.p_W.x() == Approx(0.0).margin(1e-9));         // neither ahead nor back
+  }
+  // From the left stance foot at y = 0.1 the right one lands the widest
+  // way, and from the right one at y = -0.1 the left one the narrowest.
+  CHECK(right.footstep.p_W.y() == Approx(0.1 - def.round_width_range.y()));
+  CHECK(left.footstep.p_W.y() == Approx(-0.1 + def.round_width_range.x()));
+  // Without stepping round (the shipped default) it turns on the spot to
+  // face the point 0.6 m to its right, to walk there.
+  const FootstepDribbleDef walking_def = shipped();
+  REQUIRE(walking_def.round_distance == 0.0);
+  const DribbleStep turning = FootstepDribble(walking_def, BallParams{}).plan(standing(Side::kRight, ball, aim));
+  CHECK(turning.kind == DribbleStep::Kind::kApproach);
+  CHECK(wrap_angle(turning.footstep.yaw) == Approx(-walking_def.spot_turn));
+}
+
+TEST_CASE("footstep dribble: stepping round from beside the ball, the walker steps back before it steps aside") {
+  const FootstepDribbleDef def = stepping_round();
+  const FootstepDribble planner(def, BallParams{});
+  const BallParams ball_params;
+  // The ball beside the right foot, a little ahead: a step aside would put
+  // the right foot on it. The walker steps back, its width unchanged, and
+  // the sole keeps clear of the ball.
+  const Eigen::Vector2d ball(0.2, -0.4), aim(20.0, -0.4);
+  for (Side swing : {Side::kLeft, Side::kRight}) {
+    INFO((swing == Side::kLeft ? "left" : "right") << " foot swings");
+    const DribbleSituation s = standing(swing, ball, aim);
+    const DribbleStep step = planner.plan(s);
+    CHECK(step.kind == DribbleStep::Kind::kApproach);
+    CHECK(step.footstep.p_W.x() == Approx(-def.round_back));
+    CHECK(std::abs(step.footstep.p_W.y() - s.p_WStance.y()) == Approx(def.step_width));
+    const Eigen::Vector2d rel = ball - step.footstep.p_W;
+    const bool over_sole = std::abs(rel.y()) < def.foot_half_width + ball_params.radius &&
+                           rel.x() > -def.foot_heel - ball_params.radius && rel.x() < def.foot_toe + ball_params.radius;
+    CHECK_FALSE(over_sole);
+  }
+}
+
 TEST_CASE("footstep dribble: the skill file names every field, and bad values are refused with their path") {
   std::vector<std::string> missing;
   const std::string path = SOCCERBIPED_SOURCE_DATA_DIR "/controllers/dribble_footstep.json";

@@ -187,37 +187,76 @@ void FootstepDribble::line_up(const DribbleSituation& s, double aim, double behi
   out->footstep.p_W = walkable(p_WCleared, out->footstep.yaw, p_WBallNext, s, turn, b);
 }
 
+FootstepDribble::Bounds FootstepDribble::round_bounds(const DribbleSituation& s) const {
+  // Stepping round, the step may go back and aside as far as the walk lands
+  // from standing; its length still changes by at most max_length_change.
+  Bounds b = bounds(s, def_.step_length_range.y());
+  b.forward.x() = std::min(b.forward.y(), std::max(-def_.round_back, b.last_length - def_.max_length_change));
+  b.outward = def_.round_width_range;
+  return b;
+}
+
+Eigen::Vector2d FootstepDribble::round_landing(const DribbleSituation& s, const Eigen::Vector2d& p_WGoal, double turn,
+                                               bool back_first, const Bounds& b) const {
+  // The swing foot steps the way to the point: toward its own side by a
+  // wider step, toward the stance side by a narrower one, ahead or back
+  // along the foot, but little ahead or back while it steps aside. Behind
+  // the ball it steps back before it steps aside (aside first would walk
+  // into a ball beside it), ahead of the ball aside first.
+  const double frame = s.stance_yaw + 0.5 * turn;
+  const Eigen::Vector2d to_goal = p_WGoal - body_of(s);
+  const double ahead = to_goal.dot(unit(frame));
+  const double aside = side_sign(s.swing) * to_goal.dot(left_of(frame));
+  const bool backing = back_first && ahead < -kLandingTolerance;
+  const double outward = backing ? def_.step_width
+                                 : std::clamp(def_.step_width + aside, b.outward.x(), b.outward.y());
+  const bool side_step = std::abs(outward - def_.step_width) > kLandingTolerance;
+  const double lo = side_step ? std::max(b.forward.x(), -def_.round_side_length) : b.forward.x();
+  const double hi = side_step ? std::max(lo, std::min(b.forward.y(), def_.round_side_length)) : b.forward.y();
+  return landing_at(s, turn, std::clamp(ahead, lo, hi), std::clamp(outward, b.outward.x(), b.outward.y()));
+}
+
 void FootstepDribble::approach(const DribbleSituation& s, const Eigen::Vector2d& p_WBall, double aim,
                                DribbleStep* out) const {
-  // Straight to a point behind the ball on its line, or, level with the ball
-  // or ahead of it, first to one beside it on the walker's side. Far off the
-  // way to go, the walker stops and turns on the spot (the footstep walk
-  // turns no tighter than ~2 m while walking).
+  // To a point behind the ball on its line, or, level with the ball or ahead
+  // of it, first to one beside it on the walker's side. Far from the point
+  // the walker walks straight to it, stopping to turn on the spot when far
+  // off the way (the footstep walk turns no tighter than ~2 m while
+  // walking); near it, it faces the aim and steps round to it.
   const Eigen::Vector2d rel = body_of(s) - p_WBall;
   const double along = rel.dot(unit(aim)), cross = rel.dot(left_of(aim));
   Eigen::Vector2d p_WGoal = p_WBall - def_.behind_distance * unit(aim);
   if (along > -def_.behind_distance + def_.side_pass_switch)
     p_WGoal += (cross >= 0.0 ? 1.0 : -1.0) * def_.side_pass * left_of(aim);
+  const bool round = def_.round_distance > 0.0 && (p_WGoal - body_of(s)).norm() <= def_.round_distance;
+  // Stepping round from behind the ball, the way to its line is aside
+  // (and back to at least round_behind): no need to go round by the side point.
+  // The point puts a foot's lane, not the walker, on the ball's line.
+  if (round && along < 0.0)
+    p_WGoal = p_WBall + std::min(along, -def_.round_behind) * unit(aim) +
+              (cross >= 0.0 ? 0.5 : -0.5) * def_.step_width * left_of(aim);
   const Eigen::Vector2d to_goal = p_WGoal - body_of(s);
   const double distance = to_goal.norm();
-  const double face = distance > def_.arrive_distance ? std::atan2(to_goal.y(), to_goal.x()) : aim;
+  const double face = round || distance <= def_.arrive_distance ? aim : std::atan2(to_goal.y(), to_goal.x());
   const double error = wrap_angle(face - s.stance_yaw);
-  const Bounds b = bounds(s, def_.step_length_range.y());
+  const Bounds b = round ? round_bounds(s) : bounds(s, def_.step_length_range.y());
   // Stop to turn, or walk on (slower near the point). A walker already
   // turning on the spot finishes the turn (to within turn_resume): walking
-  // off after one spot step would stop it again a step later.
+  // off after one spot step would stop it again a step later. Stepping
+  // round, the steps are short anyway: it stops only far off the aim.
   const bool standing = std::abs(b.last_length) <= def_.spot_length + kLandingTolerance;
-  const bool stop = std::abs(error) > (standing ? def_.turn_resume : def_.turn_in_place);
+  const bool stop = std::abs(error) > (standing && !round ? def_.turn_resume : def_.turn_in_place);
   const double wanted_length = stop ? 0.0 : std::min(def_.step_length_range.y(), 0.5 * distance);
-  const double length = std::clamp(wanted_length, b.forward.x(), b.forward.y());
+  const double length = std::clamp(wanted_length, std::max(0.0, b.forward.x()), b.forward.y());
   // The big turns only from standing: a spot turn straight from a moving step
   // is what the footstep walk does not land (footsteps-manoeuvre-hard).
-  const bool on_spot = length <= def_.spot_length && standing;
+  const bool on_spot = length <= def_.spot_length && standing && (stop || !round);
   const double max_turn = on_spot ? def_.spot_turn : def_.max_turn;
   const double turn = std::clamp(error, -max_turn, max_turn);
   out->kind = DribbleStep::Kind::kApproach;
   out->footstep.yaw = s.stance_yaw + turn;
-  const Eigen::Vector2d p_WLanding = landing_at(s, turn, length, def_.step_width);
+  const Eigen::Vector2d p_WLanding =
+      round && !stop ? round_landing(s, p_WGoal, turn, along < 0.0, b) : landing_at(s, turn, length, def_.step_width);
   const Eigen::Vector2d p_WCleared = clear_of_ball(p_WLanding, out->footstep.yaw, p_WBall, s, b);
   out->footstep.p_W = walkable(p_WCleared, out->footstep.yaw, p_WBall, s, turn, b);
 }

@@ -108,6 +108,9 @@ const Fields<FootstepDribbleDef>& footstep_dribble_fields() {
       {"arrive_distance", &F::arrive_distance, C::kPositive}, {"turn_in_place", &F::turn_in_place, C::kPositive},
       {"spot_turn", &F::spot_turn, C::kNonNegative}, {"spot_length", &F::spot_length, C::kNonNegative},
       {"turn_resume", &F::turn_resume, C::kNonNegative},
+      {"round_distance", &F::round_distance, C::kNonNegative}, {"round_back", &F::round_back, C::kNonNegative},
+      {"round_side_length", &F::round_side_length, C::kNonNegative}, {"round_width_range", &F::round_width_range},
+      {"round_behind", &F::round_behind, C::kNonNegative},
       {"shot_distance", &F::shot_distance, C::kNonNegative}, {"shot_extra", &F::shot_extra, C::kNonNegative}};
   return f;
 }

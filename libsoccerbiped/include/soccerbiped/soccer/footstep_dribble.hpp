@@ -10,8 +10,10 @@
 ///   line-up: behind the ball on its line, the steps to the touch share the
 ///            way evenly, the ball foot in the ball's lane
 ///   approach: straight to a point behind the ball (beside it first when
-///            level with it or ahead), stopping to turn on the spot; the
-///            directions from between the feet, spot turns only from standing
+///            level with it or ahead), stopping to turn on the spot (or,
+///            opt-in, near the point: facing the aim, side and backward
+///            steps round to it); the directions from between the feet,
+///            spot turns only from standing
 ///
 /// Every step stays within what the footstep walk is measured to land: its
 /// length and width near the last step's, its turn bounded. Everything is in
@@ -90,6 +92,11 @@ class FootstepDribble {
   /// sole keeps clear of the ball; `p_WCleared` itself when there is none.
   Eigen::Vector2d walkable(const Eigen::Vector2d& p_WCleared, double yaw, const Eigen::Vector2d& p_WBall,
                            const DribbleSituation& s, double turn, const Bounds& b) const;
+  /// Stepping round to a point: the bounds, and the landing toward `p_WGoal`
+  /// (with `back_first`, a step back comes before a step aside).
+  Bounds round_bounds(const DribbleSituation& s) const;
+  Eigen::Vector2d round_landing(const DribbleSituation& s, const Eigen::Vector2d& p_WGoal, double turn,
+                                bool back_first, const Bounds& b) const;
   void touch(const Eigen::Vector2d& p_WBall, double direction, double v_toe, DribbleStep* out) const;
   void line_up(const DribbleSituation& s, double aim, double behind, DribbleStep* out) const;
   void approach(const DribbleSituation& s, const Eigen::Vector2d& p_WBall, double aim, DribbleStep* out) const;

@@ -158,6 +158,17 @@ struct FootstepDribbleDef {
   /// turn_resume of the way [rad].
   double behind_distance = 1.0, side_pass = 0.8, side_pass_switch = 0.3, arrive_distance = 0.3;
   double turn_in_place = 0.5, spot_turn = 0.39, spot_length = 0.05, turn_resume = 0.15;
+  /// Stepping round (opt-in: round_distance > 0). Within round_distance of
+  /// that point [m] the walker faces the aim and steps round to it instead:
+  /// the swing foot lands toward it with the step's width in
+  /// round_width_range [m], at most round_back backward [m], and at most
+  /// round_side_length ahead or back while it steps aside [m]. Behind the
+  /// ball, the point is one lane beside its line, level with the walker but
+  /// at least round_behind behind the ball [m], and the walker steps back
+  /// before it steps aside. (footsteps-aside: the walk lands such steps from
+  /// standing within 1 cm, but ODE falls in some; experiments.md.)
+  double round_distance = 0.0, round_back = 0.15, round_side_length = 0.0, round_behind = 0.7;
+  Eigen::Vector2d round_width_range{0.12, 0.3};
   /// Within shot_distance of the aim point a touch sends the ball past it by shot_extra [m].
   double shot_distance = 3.0, shot_extra = 1.5;
 };
