@@ -166,7 +166,8 @@ struct FootstepDribbleDef {
   /// ball, the point is one lane beside its line, level with the walker but
   /// at least round_behind behind the ball [m], and the walker steps back
   /// before it steps aside. (footsteps-aside: the walk lands such steps from
-  /// standing within 1 cm, but ODE falls in some; experiments.md.)
+  /// standing within 1 cm, but on ODE it falls in them after a fast stop;
+  /// experiments.md.)
   double round_distance = 0.0, round_back = 0.15, round_side_length = 0.0, round_behind = 0.7;
   Eigen::Vector2d round_width_range{0.12, 0.3};
   /// Within shot_distance of the aim point a touch sends the ball past it by shot_extra [m].
