@@ -208,12 +208,11 @@ Eigen::Vector2d FootstepDribble::round_landing(const DribbleSituation& s, const 
   const double ahead = to_goal.dot(unit(frame));
   const double aside = side_sign(s.swing) * to_goal.dot(left_of(frame));
   const bool backing = back_first && ahead < -kLandingTolerance;
-  const double outward = backing ? def_.step_width
-                                 : std::clamp(def_.step_width + aside, b.outward.x(), b.outward.y());
+  const double outward = std::clamp(def_.step_width + (backing ? 0.0 : aside), b.outward.x(), b.outward.y());
   const bool side_step = std::abs(outward - def_.step_width) > kLandingTolerance;
   const double lo = side_step ? std::max(b.forward.x(), -def_.round_side_length) : b.forward.x();
   const double hi = side_step ? std::max(lo, std::min(b.forward.y(), def_.round_side_length)) : b.forward.y();
-  return landing_at(s, turn, std::clamp(ahead, lo, hi), std::clamp(outward, b.outward.x(), b.outward.y()));
+  return landing_at(s, turn, std::clamp(ahead, lo, hi), outward);
 }
 
 void FootstepDribble::approach(const DribbleSituation& s, const Eigen::Vector2d& p_WBall, double aim,
