@@ -104,6 +104,28 @@ TEST_CASE("footstep walk: backward steps of 0.2 m, sideways 0.4 m and a 180 degr
   if (plan == 2) CHECK(moved.head<2>().norm() < 0.4);
 }
 
+// A stop in two steps out of the walk lands the new stance knee bent about
+// 1 rad; straightened to the pose's 0.3 rad at once it kicked the pelvis up
+// 10 cm, the swing foot could not reach the ground, and the steps on the spot
+// after it missed by 5-39 cm and fell on ODE. Opt-in: with the knee's
+// straightening limited to 10 rad/s (CapturePointDef::stance_knee_rate) the
+// walk lands them; the footstep dribble falls more on ODE with it
+// (libsoccerbiped/docs/experiments.md, 2026-12-24 afternoon).
+TEST_CASE("footstep walk: with the stance knee's straightening rate-limited, a stop in two steps from 0.25 m, then six steps on the spot, lands every step within 1 cm", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  Scenario s = footstep_walk(backend, 12.0);
+  s.controller->capture_point.stance_knee_rate = 10.0;
+  for (double length : {0.25, 0.12}) s.footstep_plan.emplace_back(length, 0.2);
+  s.footstep_plan.resize(8, Eigen::Vector2d(0.0, 0.2));
+  const ScenarioReport r = run_scenario(s, backends());
+  REQUIRE_FALSE(r.fell);
+  const std::vector<double> e = footstep_misses(r);
+  REQUIRE(e.size() == 8);
+  INFO("median " << median(e) << " m, largest " << largest(e) << " m");
+  CHECK(largest(e) <= 0.01);
+}
+
 // The steps a planner asks to get round a ball (two plans of the
 // footsteps-manoeuvre eval family, seed 1, rounded): short turning steps out
 // of the free walk, a stop, turns on the spot and a restart. With the CoP

@@ -93,3 +93,19 @@ TEST_CASE("the footstep walk's turning options are off unless the file turns the
     CHECK_THAT(error_of(with(text, last, last + ", \"cop_load_floor\": " + bad)),
                Catch::Matchers::StartsWith("walk.json: /capture_point/cop_load_floor"));
 }
+
+TEST_CASE("the footstep walk's stance knee rate is off in the shipped file, is read when set, and a negative rate is refused") {
+  const std::string text = capture_point_walk_controller_json();
+  const CharacterModel feet = human_feet_character();
+  const auto parse = [&](const std::string& t) { return parse_walk_controller(t, "walk.json", feet).capture_point; };
+  CHECK(parse(text).stance_knee_rate == 0.0);  // shipped off (opt-in)
+  const std::string shipped = "\"stance_knee_rate\": 0";
+  REQUIRE(text.find(shipped) != std::string::npos);
+  CHECK(parse(with(text, shipped, "\"stance_knee_rate\": 10")).stance_knee_rate == 10.0);
+  try {
+    parse(with(text, shipped, "\"stance_knee_rate\": -1"));
+    FAIL("a negative stance_knee_rate was accepted");
+  } catch (const DataError& e) {
+    CHECK_THAT(std::string(e.what()), Catch::Matchers::StartsWith("walk.json: /capture_point/stance_knee_rate"));
+  }
+}

@@ -308,6 +308,7 @@ void CapturePointBalance::place_swing(const BalanceInputs& in, BalanceMemory& me
   track_swing_path(in, m);
   swing_leg_targets(in, m, pose);
   stance_ankle_torque(in, m, pose);
+  stance_knee_target(in, m, pose);
   pose->q_root_C = Eigen::Quaterniond(Eigen::AngleAxisd(m.torso_roll, Eigen::Vector3d::UnitX())) * pose->q_root_C;
 }
 
@@ -444,6 +445,21 @@ void CapturePointBalance::stance_ankle_torque(const BalanceInputs& in, const Cap
   const Eigen::Vector2d r_W = rotation2(yaw_st) * r_F;
   // On the foot: −r × F for a vertical ground force F at r from the ankle.
   pose->tau_ff_W[ankle] += Eigen::Vector3d(-r_W.y() * f_z, r_W.x() * f_z, 0.0);
+}
+
+void CapturePointBalance::stance_knee_target(const BalanceInputs& in, CapturePointMemory& m,
+                                             PoseTargets* pose) const {
+  const int knee = legs_.knee[index_of(in.stance)];
+  const Eigen::Quaterniond& q_knee = in.state.joints[knee].q_PC;  // a hinge about +y, flexion positive
+  const double angle_now = 2.0 * std::atan2(q_knee.y(), q_knee.w());
+  if (in.step_start || !m.stance_knee_start) m.stance_knee_start = angle_now;
+  if (!(def_.stance_knee_rate > 0.0)) return;
+  // Bending is never held back; straightening from a deep landing is, so the
+  // pelvis does not rise faster than the swing leg can follow it down.
+  const Eigen::Quaterniond& q_pose = pose->q[knee];
+  const double angle_pose = 2.0 * std::atan2(q_pose.y(), q_pose.w());
+  const double angle = std::max(angle_pose, *m.stance_knee_start - def_.stance_knee_rate * in.step_time);
+  pose->q[knee] = Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY()));
 }
 
 Eigen::Vector3d CapturePointBalance::gravity_torque(const CharacterState& state, int joint) const {

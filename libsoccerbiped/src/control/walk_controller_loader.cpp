@@ -214,6 +214,7 @@ void read_capture_point(const JsonNode& n, CapturePointDef* c) {
         {"impact_rate", &c->impact_rate},
         {"torso_roll_gain", &c->torso_roll_gain}, {"torso_roll_limit", &c->torso_roll_limit},
         {"torso_roll_rate", &c->torso_roll_rate}, {"contact_force", &c->contact_force},
+        {"stance_knee_rate", &c->stance_knee_rate},
         {"touchdown_depth", &c->touchdown_depth}})
     if (n.has(key)) *value = n.at(key).non_negative();
   if (n.has("cop_nominal_x")) c->cop_nominal_x = n.at("cop_nominal_x").number();

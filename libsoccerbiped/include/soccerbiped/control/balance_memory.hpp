@@ -34,6 +34,7 @@ struct CapturePointMemory {
   Eigen::Vector2d nominal_error_S = Eigen::Vector2d::Zero();   ///< b − b_nom the nominal step and time would leave [m], S
   Eigen::Vector2d cop_offset_S = Eigen::Vector2d::Zero();  ///< the stance CoP's shift from nominal [m], S
   double torso_roll = 0.0;             ///< [rad]
+  std::optional<double> stance_knee_start;  ///< the stance knee's angle as the step began [rad]
   double free_step_length = 0.0;       ///< the free walk's last planned step [m]
   // The step asked for, fixed in the world as the step begins (or as the request changes).
   Eigen::Vector2d request_W = Eigen::Vector2d::Zero();  ///< the swing ankle's target [m], W

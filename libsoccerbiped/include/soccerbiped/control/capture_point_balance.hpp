@@ -78,6 +78,7 @@ class CapturePointBalance final : public BalanceStrategy {
                     CapturePointMemory& m) const;
   void swing_leg_targets(const BalanceInputs& in, const CapturePointMemory& m, PoseTargets* pose) const;
   void stance_ankle_torque(const BalanceInputs& in, const CapturePointMemory& m, PoseTargets* pose) const;
+  void stance_knee_target(const BalanceInputs& in, CapturePointMemory& m, PoseTargets* pose) const;
   /// −Σ (p_b − p_j) × m_b·g over the bodies below joint j [N·m], W.
   Eigen::Vector3d gravity_torque(const CharacterState& state, int joint) const;
 

@@ -160,6 +160,14 @@ struct CapturePointDef {
   double torso_roll_gain = 40.0, torso_roll_limit = 0.5;
   double torso_roll_rate = 4.0;        ///< [rad/s]
   double contact_force = 20.0;         ///< the stance foot carries the weight above this force [N]
+  /// The stance knee's target straightens from the knee's angle at the step's
+  /// start to the pose's at most this fast [rad/s]; 0: the pose's at once.
+  /// A step that stops the walker lands on a knee bent ~1 rad: the pose's
+  /// 0.3 rad at once kicked the pelvis 10 cm up, the swing foot could not
+  /// reach the ground, and the step ran long and fell (ODE). Opt-in: at 10
+  /// the footstep families land more plans on every engine, but the footstep
+  /// dribble falls more on ODE (libsoccerbiped/docs/experiments.md).
+  double stance_knee_rate = 0.0;
   // The swing foot.
   double clearance = 0.08;             ///< apex above the ground [m]
   double clearance_shape = 0.7;        ///< height = clearance·sin(π·s^shape), s = t/T
