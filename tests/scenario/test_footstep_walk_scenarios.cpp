@@ -115,6 +115,7 @@ TEST_CASE("footstep walk: with the stance knee's straightening rate-limited, a s
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);
   Scenario s = footstep_walk(backend, 12.0);
+  s.controller->sole_twist_radius = 0.0;  // the fall as it was, without the sole's grip
   s.controller->capture_point.stance_knee_rate = 10.0;
   for (double length : {0.25, 0.12}) s.footstep_plan.emplace_back(length, 0.2);
   s.footstep_plan.resize(8, Eigen::Vector2d(0.0, 0.2));
@@ -122,6 +123,28 @@ TEST_CASE("footstep walk: with the stance knee's straightening rate-limited, a s
   REQUIRE_FALSE(r.fell);
   const std::vector<double> e = footstep_misses(r);
   REQUIRE(e.size() == 8);
+  INFO("median " << median(e) << " m, largest " << largest(e) << " m");
+  CHECK(largest(e) <= 0.01);
+}
+
+// The same fast stop, then side steps (0.30 / 0.14 m by turns) either way.
+// The ankle has no yaw axis, so the hip's yaw torque reaches the stance sole
+// whole; unbounded, it turned the sole 0.4-0.8 rad in a step and these plans
+// fell on ODE (WalkControllerDef::sole_twist_radius, 0.03 m shipped).
+TEST_CASE("footstep walk: a stop in two steps from 0.25 m, then side steps either way, lands every step within 1 cm", "[scenario]") {
+  const std::string backend = GENERATE(from_range(backend_names()));
+  const double side = GENERATE(1.0, -1.0);  // toward the first swing foot, or away from it
+  INFO("backend " << backend << ", side " << side);
+  Scenario s = footstep_walk(backend, 14.0);
+  for (double length : {0.25, 0.12, 0.0}) s.footstep_plan.emplace_back(length, 0.2);
+  for (int k = 0; k < 3; ++k) {
+    s.footstep_plan.emplace_back(0.0, side > 0.0 ? 0.3 : 0.14);
+    s.footstep_plan.emplace_back(0.0, side > 0.0 ? 0.14 : 0.3);
+  }
+  const ScenarioReport r = run_scenario(s, backends());
+  REQUIRE_FALSE(r.fell);
+  const std::vector<double> e = footstep_misses(r);
+  REQUIRE(e.size() == 9);
   INFO("median " << median(e) << " m, largest " << largest(e) << " m");
   CHECK(largest(e) <= 0.01);
 }

@@ -109,3 +109,19 @@ TEST_CASE("the footstep walk's stance knee rate is off in the shipped file, is r
     CHECK_THAT(std::string(e.what()), Catch::Matchers::StartsWith("walk.json: /capture_point/stance_knee_rate"));
   }
 }
+
+TEST_CASE("the sole twist radius: 0.03 m in the footstep walk's file, unbounded in the SIMBICON walk's, a negative one refused") {
+  const std::string text = capture_point_walk_controller_json();
+  const CharacterModel feet = human_feet_character();
+  const auto parse = [&](const std::string& t) { return parse_walk_controller(t, "walk.json", feet); };
+  CHECK(parse(text).sole_twist_radius == Approx(0.03));
+  CHECK(default_walk_controller(default_character()).sole_twist_radius == 0.0);
+  const std::string shipped = "\"sole_twist_radius\": 0.03";
+  REQUIRE(text.find(shipped) != std::string::npos);
+  try {
+    parse(with(text, shipped, "\"sole_twist_radius\": -0.01"));
+    FAIL("a negative sole_twist_radius was accepted");
+  } catch (const DataError& e) {
+    CHECK_THAT(std::string(e.what()), Catch::Matchers::StartsWith("walk.json: /sole_twist_radius"));
+  }
+}

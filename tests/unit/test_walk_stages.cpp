@@ -253,6 +253,31 @@ TEST_CASE("virtual torso: the hips make the pelvis feel the torso torque, split 
   CHECK(tau[legs.hip_of(Side::kLeft)].x() == Approx(-600.0));
 }
 
+TEST_CASE("virtual torso: with a sole twist radius the hips' yaw on a loaded leg is held within the sole's grip") {
+  WalkControllerDef def = walk_def();
+  def.sole_twist_radius = 0.03;
+  const LegJoints legs = find_leg_joints(model(), "test");
+  const ServoBank servos(model(), def, legs, kDt);
+  // The left sole carries 800 N (grip ±24 N·m), the right is in the air.
+  const CharacterState state = StateBuilder(model()).foot_force(Side::kLeft, 800.0).build();
+  const Vector3d tau_root(40.0, 60.0, -100.0);
+  std::vector<Vector3d> tau(model().joints.size(), Vector3d::Zero());
+  servos.torso_through_hips(state, tau_root, Side::kLeft, 0.5, tau.data());
+  // Each hip takes half of the make-up, 50 N·m of yaw: the loaded one is held
+  // to its grip, the one in the air keeps it; roll and pitch are untouched.
+  const Vector3d half = -0.5 * tau_root;
+  const Vector3d& stance = tau[legs.hip_of(Side::kLeft)];
+  const Vector3d& swing = tau[legs.hip_of(Side::kRight)];
+  CHECK(stance.z() == Approx(0.03 * 800.0));
+  CHECK(stance.head<2>().isApprox(half.head<2>(), 1e-12));
+  CHECK(swing.isApprox(half, 1e-12));
+  // Off (the default, and every shipped SIMBICON walk), the yaw is passed whole.
+  const ServoBank unbounded(model(), walk_def(), legs, kDt);
+  std::fill(tau.begin(), tau.end(), Vector3d::Zero());
+  unbounded.torso_through_hips(state, tau_root, Side::kLeft, 0.5, tau.data());
+  CHECK(tau[legs.hip_of(Side::kLeft)].z() == Approx(50.0));
+}
+
 TEST_CASE("walk controller: compute is const, its memory a snapshot — a touch-down swaps the stance") {
   const WalkController walk(model(), walk_def(), kDt);
   WalkMemory memory = walk.initial_memory();

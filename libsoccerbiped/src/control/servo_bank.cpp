@@ -7,7 +7,14 @@
 namespace soccerbiped {
 
 ServoBank::ServoBank(const CharacterModel& model, const WalkControllerDef& def, const LegJoints& legs, double dt)
-    : model_(model), gains_(def.joint_gains), root_gains_(def.root_gains), mode_(def.pd_mode), dt_(dt), legs_(legs) {
+    : model_(model),
+      gains_(def.joint_gains),
+      root_gains_(def.root_gains),
+      mode_(def.pd_mode),
+      sole_twist_radius_(def.sole_twist_radius),
+      contact_force_(def.contact_force),
+      dt_(dt),
+      legs_(legs) {
   const std::size_t nj = model.joints.size();
   for (std::size_t j = 0; j < nj; ++j)
     if (model.joints[j].parent == model.root) root_children_.push_back(static_cast<int>(j));
@@ -97,6 +104,15 @@ void ServoBank::torso_through_hips(const CharacterState& state, const Eigen::Vec
   for (int j : root_children_) makeup -= tau_W[j];
   tau_W[legs_.hip_of(stance)] += stance_share * makeup;
   tau_W[legs_.hip_of(other(stance))] += (1.0 - stance_share) * makeup;
+  if (sole_twist_radius_ > 0.0) {
+    // No more yaw than the loaded sole can hold (a leg in the air: unbounded).
+    for (int side = 0; side < 2; ++side) {
+      const double f_z = state.foot_grf_W[side].z();
+      if (!(f_z > contact_force_)) continue;
+      double& yaw = tau_W[legs_.hip[side]].z();
+      yaw = std::clamp(yaw, -sole_twist_radius_ * f_z, sole_twist_radius_ * f_z);
+    }
+  }
   for (int side = 0; side < 2; ++side) {
     const int j = legs_.hip[side];
     const BodyState& thigh = state.bodies[model_.joints[j].child];

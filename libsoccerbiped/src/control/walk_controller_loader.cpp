@@ -326,6 +326,7 @@ WalkControllerDef parse_document(const nlohmann::json& doc, const std::string& s
   def.name = root.at("name").string();
   read_pd_mode(root, &def);
   if (root.has("contact_force")) def.contact_force = root.at("contact_force").positive();
+  if (root.has("sole_twist_radius")) def.sole_twist_radius = root.at("sole_twist_radius").non_negative();
   read_all_gains(root.at("gains"), model, &def);
   if (root.has("steering")) read_steering(root.at("steering"), &def.steering);
   if (root.has("balance")) read_balance(root.at("balance"), &def);

@@ -64,6 +64,8 @@ class ServoBank {
   std::vector<JointGainsDef> gains_;   // per joint
   JointGainsDef root_gains_;
   PdMode mode_;
+  double sole_twist_radius_;  // [m], WalkControllerDef::sole_twist_radius
+  double contact_force_;      // a sole carries load above this [N]
   double dt_;
   LegJoints legs_;
   std::vector<int> root_children_;                // joints whose parent is the root

@@ -245,6 +245,12 @@ struct WalkControllerDef {
   int start_state = 0;
   Side start_stance = Side::kLeft;
   double contact_force = 20.0;           ///< swing foot + toes vertical force that counts as a touch-down [N]
+  /// The hips' yaw torque on a leg whose sole carries a load f_z is held
+  /// within ±sole_twist_radius·f_z [m] (0: unbounded): the twist the sole can
+  /// take before it spins. The ankle has no yaw axis, so a hip's yaw torque
+  /// (the pelvis's heading servo, through the stance hip) reaches the sole
+  /// whole; past the sole's grip it turned the stance foot 0.4-0.8 rad in a step.
+  double sole_twist_radius = 0.0;
   SteeringDef steering;
   BalanceStrategyKind balance = BalanceStrategyKind::kSimbicon;
   FootstepDef footstep;
