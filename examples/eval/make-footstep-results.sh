@@ -40,7 +40,10 @@ run_family() {  # family trials
   "$evaluate" "${cmd[@]}" >/dev/null 2>&1
   files+=("$work/$1.jsonl")
 }
-for family in footsteps footsteps-width footsteps-turn footsteps-fresh; do run_family "$family" "$footsteps_trials"; done
+for family in footsteps footsteps-width footsteps-turn footsteps-fresh footsteps-manoeuvre footsteps-manoeuvre-hard \
+              footsteps-aside; do
+  run_family "$family" "$footsteps_trials"
+done
 run_family walk-push "$walk_push_trials"
 run_family push-bisect "$bisect_directions"
 tables=$("$evaluate" merge "${files[@]}" --out "$work/all.jsonl")
