@@ -42,6 +42,11 @@ void add_slow_down(Scenario* s) {
   for (double length : {0.3, 0.15, 0.0}) s->footstep_plan.emplace_back(length, 0.2);
 }
 
+// A stop in two steps out of the walk (0.25, 0.12 m), then a step on the spot.
+void add_fast_stop(Scenario* s) {
+  for (double length : {0.25, 0.12, 0.0}) s->footstep_plan.emplace_back(length, 0.2);
+}
+
 }  // namespace
 
 TEST_CASE("footstep walk: a 20-step plan of wandering lengths and widths lands within 3 cm", "[scenario]") {
@@ -117,7 +122,7 @@ TEST_CASE("footstep walk: with the stance knee's straightening rate-limited, a s
   Scenario s = footstep_walk(backend, 12.0);
   s.controller->sole_twist_radius = 0.0;  // the fall as it was, without the sole's grip
   s.controller->capture_point.stance_knee_rate = 10.0;
-  for (double length : {0.25, 0.12}) s.footstep_plan.emplace_back(length, 0.2);
+  add_fast_stop(&s);
   s.footstep_plan.resize(8, Eigen::Vector2d(0.0, 0.2));
   const ScenarioReport r = run_scenario(s, backends());
   REQUIRE_FALSE(r.fell);
@@ -136,7 +141,7 @@ TEST_CASE("footstep walk: a stop in two steps from 0.25 m, then side steps eithe
   const double side = GENERATE(1.0, -1.0);  // toward the first swing foot, or away from it
   INFO("backend " << backend << ", side " << side);
   Scenario s = footstep_walk(backend, 14.0);
-  for (double length : {0.25, 0.12, 0.0}) s.footstep_plan.emplace_back(length, 0.2);
+  add_fast_stop(&s);
   for (int k = 0; k < 3; ++k) {
     s.footstep_plan.emplace_back(0.0, side > 0.0 ? 0.3 : 0.14);
     s.footstep_plan.emplace_back(0.0, side > 0.0 ? 0.14 : 0.3);

@@ -1,5 +1,7 @@
 // Joint coordinate maps, forward kinematics and derived snapshot quantities.
 
+#include <cmath>
+
 #include <catch2/catch.hpp>
 
 #include "soccerbiped/model/character_loader.hpp"
@@ -35,6 +37,17 @@ TEST_CASE("a positive hinge coordinate is a right-handed rotation about its axis
   // Knee flexion (positive) swings the shank's downward axis backward (−x).
   const Eigen::Vector3d down = joint_rotation(knee, Eigen::Vector3d(0.5, 0, 0)) * -Eigen::Vector3d::UnitZ();
   CHECK(down.x() < -0.4);
+}
+
+TEST_CASE("the y hinge angle reads back a knee's coordinate, bent either way, and the sign of the quaternion does not matter") {
+  const CharacterModel& m = default_character();
+  const JointDef& knee = m.joints[m.joint_index("lKnee")];
+  for (double angle : {-0.4, 0.0, 0.3, 1.2, 2.5}) {
+    const Eigen::Quaterniond q = joint_rotation(knee, Eigen::Vector3d(angle, 0, 0));
+    CHECK(y_hinge_angle(q) == Approx(angle).margin(1e-12));
+    const Eigen::Quaterniond flipped(-q.w(), -q.x(), -q.y(), -q.z());  // the same rotation
+    CHECK(std::remainder(y_hinge_angle(flipped) - angle, 2.0 * M_PI) == Approx(0.0).margin(1e-12));
+  }
 }
 
 TEST_CASE("zero-pose geometry matches bipV2 mapped to z up") {

@@ -5,6 +5,7 @@
 
 #include "soccerbiped/control/pd_servo.hpp"
 #include "soccerbiped/model/heading.hpp"
+#include "soccerbiped/model/kinematics.hpp"
 #include "soccerbiped/model/leg_ik.hpp"
 
 namespace soccerbiped {
@@ -449,15 +450,13 @@ void CapturePointBalance::stance_ankle_torque(const BalanceInputs& in, const Cap
 
 void CapturePointBalance::stance_knee_target(const BalanceInputs& in, CapturePointMemory& m,
                                              PoseTargets* pose) const {
-  const int knee = legs_.knee[index_of(in.stance)];
-  const Eigen::Quaterniond& q_knee = in.state.joints[knee].q_PC;  // a hinge about +y, flexion positive
-  const double angle_now = 2.0 * std::atan2(q_knee.y(), q_knee.w());
-  if (in.step_start || !m.stance_knee_start) m.stance_knee_start = angle_now;
   if (!(def_.stance_knee_rate > 0.0)) return;
+  const int knee = legs_.knee[index_of(in.stance)];
+  const double angle_now = y_hinge_angle(in.state.joints[knee].q_PC);  // flexion positive
+  if (in.step_start || !m.stance_knee_start) m.stance_knee_start = angle_now;
   // Bending is never held back; straightening from a deep landing is, so the
   // pelvis does not rise faster than the swing leg can follow it down.
-  const Eigen::Quaterniond& q_pose = pose->q[knee];
-  const double angle_pose = 2.0 * std::atan2(q_pose.y(), q_pose.w());
+  const double angle_pose = y_hinge_angle(pose->q[knee]);
   const double angle = std::max(angle_pose, *m.stance_knee_start - def_.stance_knee_rate * in.step_time);
   pose->q[knee] = Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY()));
 }

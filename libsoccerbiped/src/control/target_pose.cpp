@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "soccerbiped/model/data_error.hpp"
+#include "soccerbiped/model/kinematics.hpp"
 
 namespace soccerbiped {
 namespace {
@@ -79,7 +80,7 @@ void TargetPose::apply_skill(const SwingAdjust& a, Side swing, PoseTargets* pose
   hip = Eigen::Quaterniond(Eigen::AngleAxisd(a.hip_roll, Eigen::Vector3d::UnitX())) *
         Eigen::Quaterniond(Eigen::AngleAxisd(a.hip_pitch, Eigen::Vector3d::UnitY())) * hip;
   Eigen::Quaterniond& knee = pose->q[legs_.knee_of(swing)];
-  double knee_angle = 2.0 * std::atan2(knee.y(), knee.w()) + a.knee;
+  double knee_angle = y_hinge_angle(knee) + a.knee;
   if (a.knee_max) knee_angle = std::min(knee_angle, *a.knee_max);
   knee = Eigen::Quaterniond(Eigen::AngleAxisd(knee_angle, Eigen::Vector3d::UnitY()));
   if (a.hip_gain_scale) pose->gain_scale[legs_.hip_of(swing)] = *a.hip_gain_scale;

@@ -21,6 +21,8 @@ Eigen::Quaterniond joint_rotation(const JointDef& joint, const Eigen::Vector3d& 
   return Eigen::Quaterniond::Identity();
 }
 
+double y_hinge_angle(const Eigen::Quaterniond& q_PC) { return 2.0 * std::atan2(q_PC.y(), q_PC.w()); }
+
 Eigen::Vector3d joint_angles(const JointDef& joint, const Eigen::Quaterniond& q_PC) {
   // Express R_PC in the basis (a0, a1, a2); it is then Rx(θ0)·Ry(θ1)·Rz(θ2).
   Eigen::Matrix3d basis;

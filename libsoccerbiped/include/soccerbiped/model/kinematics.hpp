@@ -20,6 +20,11 @@ Eigen::Quaterniond joint_rotation(const JointDef& joint, const Eigen::Vector3d& 
 /// |θ1| < π/2 and for rotations the joint can make.
 Eigen::Vector3d joint_angles(const JointDef& joint, const Eigen::Quaterniond& q_PC);
 
+/// Angle [rad] of a rotation about +y (the knees' hinge axis, flexion positive),
+/// read without building the joint's basis: for targets and states known to be
+/// pure y rotations.
+double y_hinge_angle(const Eigen::Quaterniond& q_PC);
+
 /// World pose of every body of `model` in `pose`.
 struct BodyPose {
   Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
