@@ -114,8 +114,8 @@ TEST_CASE("footstep walk: backward steps of 0.2 m, sideways 0.4 m and a 180 degr
 // 10 cm, the swing foot could not reach the ground, and the steps on the spot
 // after it missed by 5-39 cm and fell on ODE. Opt-in: with the knee's
 // straightening limited to 10 rad/s (CapturePointDef::stance_knee_rate) the
-// walk lands them; the footstep dribble falls more on ODE with it
-// (libsoccerbiped/docs/experiments.md, 2026-12-24 afternoon).
+// walk lands them, here without the sole's grip (experiments.md, 2026-12-24
+// afternoon and late: why it stays opt-in).
 TEST_CASE("footstep walk: with the stance knee's straightening rate-limited, a stop in two steps from 0.25 m, then six steps on the spot, lands every step within 1 cm", "[scenario]") {
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);

@@ -164,9 +164,10 @@ struct CapturePointDef {
   /// start to the pose's at most this fast [rad/s]; 0: the pose's at once.
   /// A step that stops the walker lands on a knee bent ~1 rad: the pose's
   /// 0.3 rad at once kicked the pelvis 10 cm up, the swing foot could not
-  /// reach the ground, and the step ran long and fell (ODE). Opt-in: at 10
-  /// the footstep families land more plans on every engine, but the footstep
-  /// dribble falls more on ODE (libsoccerbiped/docs/experiments.md).
+  /// reach the ground, and the step ran long and fell (ODE). Opt-in: at 10,
+  /// with the sole's grip, the footstep dribble scores more on ODE and Bullet,
+  /// but on MuJoCo its soft-touch start falls (10, 15) or touches the ball
+  /// harder than 2.2 m/s (20) (libsoccerbiped/docs/experiments.md).
   double stance_knee_rate = 0.0;
   // The swing foot.
   double clearance = 0.08;             ///< apex above the ground [m]
