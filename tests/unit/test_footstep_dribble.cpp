@@ -176,7 +176,11 @@ TEST_CASE("footstep dribble: the big turns on the spot come only from standing, 
 }
 
 TEST_CASE("footstep dribble: the approach picks the side of the ball from between the feet") {
-  const FootstepDribbleDef def = shipped();
+  FootstepDribbleDef def = shipped();
+  // The point beside the ball first while less than 0.7 m behind it.
+  def.behind_distance = 1.0;
+  def.side_pass_switch = 0.3;
+  def.side_pass_clearance = 0.0;
   const FootstepDribble planner(def, BallParams{});
   // The ball's way runs along +y through x = 1; the walker stands level
   // with it, facing away (-y), its feet straddling that line: the right foot
@@ -272,10 +276,13 @@ TEST_CASE("footstep dribble: stepping round, a walker behind the ball and off it
   CHECK(right.footstep.p_W.y() == Approx(0.1 - def.round_width_range.y()));
   CHECK(left.footstep.p_W.y() == Approx(-0.1 + def.round_width_range.x()));
   // Without stepping round (the shipped default) it turns on the spot to
-  // face the point 0.6 m to its right, to walk there.
+  // face the point behind the ball, to walk there (0.7 m to its right:
+  // 0.6 m would be within the line's cone, and it would line up).
   const FootstepDribbleDef walking_def = shipped();
   REQUIRE(walking_def.round_distance == 0.0);
-  const DribbleStep turning = FootstepDribble(walking_def, BallParams{}).plan(standing(Side::kRight, ball, aim));
+  const Eigen::Vector2d off_cone(0.0, -0.1);
+  const DribbleStep turning =
+      FootstepDribble(walking_def, BallParams{}).plan(standing(Side::kRight, ball + off_cone, aim + off_cone));
   CHECK(turning.kind == DribbleStep::Kind::kApproach);
   CHECK(wrap_angle(turning.footstep.yaw) == Approx(-walking_def.spot_turn));
 }
@@ -300,6 +307,123 @@ TEST_CASE("footstep dribble: stepping round from beside the ball, the walker ste
                            rel.x() > -def.foot_heel - ball_params.radius && rel.x() < def.foot_toe + ball_params.radius;
     CHECK_FALSE(over_sole);
   }
+}
+
+TEST_CASE("footstep dribble: once lining up, the walker keeps at it at the edge of the line's cone") {
+  FootstepDribbleDef def = shipped();
+  def.line_keep = 1.3;
+  const FootstepDribble planner(def, BallParams{});
+  // Between the feet the walker is at (-0.175, 0.1); the ball 1.5 m ahead,
+  // its way along +x, and the walker 1.1 times the cone's half width off it.
+  const double behind = 1.5 + 0.175;
+  const double half_width = def.line_tolerance + def.line_growth * behind;
+  DribbleSituation s = walking({1.5, 0.1 - 1.1 * half_width});
+  s.p_WAim = s.p_WBall + Eigen::Vector2d(20.0, 0.0);
+  s.lining_up = false;
+  CHECK(planner.plan(s).kind == DribbleStep::Kind::kApproach);
+  s.lining_up = true;
+  CHECK(planner.plan(s).kind == DribbleStep::Kind::kLineUp);
+  // Past line_keep times the half width it goes round again.
+  s.p_WBall.y() = 0.1 - 1.05 * def.line_keep * half_width;
+  s.p_WAim = s.p_WBall + Eigen::Vector2d(20.0, 0.0);
+  CHECK(planner.plan(s).kind == DribbleStep::Kind::kApproach);
+}
+
+TEST_CASE("footstep dribble: lining up off the ball's line, the walker turns toward its lane") {
+  FootstepDribbleDef def = shipped();
+  def.line_steer = 0.5;
+  // The ball 2.5 m ahead, its way along +x, 0.7 m right of the walker's middle.
+  DribbleSituation s = walking({2.5, -0.6});
+  s.p_WAim = s.p_WBall + Eigen::Vector2d(20.0, 0.0);
+  const DribbleStep steered = FootstepDribble(def, BallParams{}).plan(s);
+  REQUIRE(steered.kind == DribbleStep::Kind::kLineUp);
+  CHECK(steered.footstep.yaw < -0.05);
+  CHECK(steered.footstep.yaw >= -def.max_turn - 1e-9);
+  // Without steering it faces the aim, along +x.
+  def.line_steer = 0.0;
+  const DribbleStep facing = FootstepDribble(def, BallParams{}).plan(s);
+  REQUIRE(facing.kind == DribbleStep::Kind::kLineUp);
+  CHECK(facing.footstep.yaw == Approx(0.0).margin(1e-9));
+}
+
+TEST_CASE("footstep dribble: a close ball is touched softer rather than stepped round") {
+  FootstepDribbleDef def = shipped();
+  // Standing (the feet level), the ball 0.4 m ahead in the left foot's lane:
+  // a touch at the wanted speed would land the foot past the first step's
+  // start_step; a softer one, which follows through less, lands within it.
+  DribbleSituation s = walking({0.4, 0.2});
+  s.p_WSwing = Eigen::Vector2d(0.0, 0.2);
+  s.p_WAim = s.p_WBall + Eigen::Vector2d(20.0, 0.0);
+  def.soften_to_fit = false;
+  CHECK(FootstepDribble(def, BallParams{}).plan(s).kind != DribbleStep::Kind::kTouch);
+  def.soften_to_fit = true;
+  const FootstepDribble planner(def, BallParams{});
+  const DribbleStep step = planner.plan(s);
+  REQUIRE(step.kind == DribbleStep::Kind::kTouch);
+  CHECK(in_stance_frame(s, step.footstep.p_W).x() <= def.start_step + 1e-9);
+  CHECK(step.toe_speed >= def.toe_speed_range.x() - 1e-9);
+  CHECK(step.toe_speed < planner.toe_speed_for_travel(def.travel_strides * 2.0 * def.step_length_range.y() *
+                                                      def.stride_share));
+}
+
+TEST_CASE("footstep dribble: standing astride a ball at its toes, the ball foot steps back into its lane") {
+  FootstepDribbleDef def = shipped();
+  def.line_keep = 1.3;
+  // Standing, the feet 0.41 m apart: the left (stance) at y = 0.25, the right
+  // at y = -0.16; the ball between them, 0.22 m ahead, its way along +x. No
+  // touch reaches it within the walking widths, and a step in its lane
+  // within the walking lengths would put the sole on it.
+  DribbleSituation s;
+  s.p_WStance = Eigen::Vector2d(0.0, 0.25);
+  s.p_WSwing = Eigen::Vector2d(0.0, -0.16);
+  s.swing = Side::kRight;
+  s.stance_yaw = 0.0;
+  s.step_time = 0.5;
+  s.p_WBall = Eigen::Vector2d(0.22, 0.0);
+  s.p_WAim = Eigen::Vector2d(20.22, 0.0);
+  s.lining_up = true;
+  def.line_back = 0.0;
+  const DribbleStep stuck = FootstepDribble(def, BallParams{}).plan(s);
+  REQUIRE(stuck.kind == DribbleStep::Kind::kLineUp);
+  CHECK(std::abs(stuck.footstep.p_W.y() - s.p_WBall.y()) > def.foot_half_width);
+  def.line_back = 0.25;
+  const DribbleStep back = FootstepDribble(def, BallParams{}).plan(s);
+  REQUIRE(back.kind == DribbleStep::Kind::kLineUp);
+  CHECK(back.footstep.p_W.x() < -0.05);
+  CHECK(back.footstep.p_W.x() >= -def.line_back - 1e-9);
+  CHECK(std::abs(back.footstep.p_W.y() - s.p_WBall.y()) < 0.03);
+}
+
+TEST_CASE("footstep dribble: with side_pass_clearance, a clear way goes straight to behind the ball") {
+  FootstepDribbleDef def = shipped();
+  // Walking along +y at 0.35 m a step (right foot standing at the origin),
+  // the ball's way along +x: the ball at (0.5, 1.2), the point behind it
+  // 0.28 rad left of the heading, the point beside it (on the walker's
+  // side, toward -y) 0.61 rad, more than turn_in_place.
+  DribbleSituation s;
+  s.p_WStance = Eigen::Vector2d(0.0, 0.0);
+  s.p_WSwing = Eigen::Vector2d(-0.2, -0.35);
+  s.swing = Side::kLeft;
+  s.stance_yaw = 0.5 * M_PI;
+  s.step_time = 0.5;
+  s.p_WBall = Eigen::Vector2d(0.5, 1.2);
+  s.p_WAim = Eigen::Vector2d(20.5, 1.2);
+  def.behind_distance = 1.0;
+  def.side_pass = 0.8;
+  def.side_pass_switch = 0.3;
+  def.turn_in_place = 0.5;
+  auto step_length = [&](const FootstepDribbleDef& d) {
+    const DribbleStep step = FootstepDribble(d, BallParams{}).plan(s);
+    REQUIRE(step.kind == DribbleStep::Kind::kApproach);
+    const double frame = 0.5 * (s.stance_yaw + step.footstep.yaw);
+    return (step.footstep.p_W - s.p_WStance).dot(Eigen::Vector2d(std::cos(frame), std::sin(frame)));
+  };
+  // The rule by distance behind (0.6 m, less than behind_distance − side_pass_switch): beside first, so it slows to turn.
+  def.side_pass_clearance = 0.0;
+  CHECK(step_length(def) == Approx(0.35 - def.max_length_change).margin(1e-6));
+  // The straight way to behind passes the ball 0.96 m off: it walks on.
+  def.side_pass_clearance = 0.6;
+  CHECK(step_length(def) > 0.35);
 }
 
 TEST_CASE("footstep dribble: the skill file names every field, and bad values are refused with their path") {

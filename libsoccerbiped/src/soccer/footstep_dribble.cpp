@@ -16,6 +16,11 @@ double side_sign(Side swing) { return swing == Side::kLeft ? 1.0 : -1.0; }
 // Between the feet, about under the pelvis: where the walker "is" for
 // directions. From a stance foot they would swing with every step.
 Eigen::Vector2d body_of(const DribbleSituation& s) { return 0.5 * (s.p_WStance + s.p_WSwing); }
+double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double t = ab.squaredNorm() > 0.0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
 // The footstep walk lands within ~3 cm: a last step that short was a step on the spot.
 constexpr double kLandingTolerance = 0.03;
 
@@ -60,6 +65,10 @@ FootstepDribble::Bounds FootstepDribble::bounds(const DribbleSituation& s, doubl
   const double w_hi = std::min(def_.width_range.y(), width + def_.max_width_change);
   b.outward = {std::min(w_lo, w_hi), std::max(w_lo, w_hi)};
   return b;
+}
+
+bool FootstepDribble::standing(const Bounds& b) const {
+  return std::abs(b.last_length) <= def_.spot_length + kLandingTolerance;
 }
 
 bool FootstepDribble::inside(const Eigen::Vector2d& p_W, const DribbleSituation& s, double turn,
@@ -162,15 +171,27 @@ void FootstepDribble::touch(const Eigen::Vector2d& p_WBall, double direction, do
   out->direction = direction;
 }
 
+double FootstepDribble::lane_steer(const DribbleSituation& s, const Eigen::Vector2d& p_WBall, double aim) const {
+  if (def_.line_steer <= 0.0) return 0.0;
+  // The walker's middle belongs half a step width beside the ball's line
+  // (the ball in a foot's lane), on the side it is already on.
+  const Eigen::Vector2d rel = body_of(s) - p_WBall;
+  const double cross = rel.dot(left_of(aim));
+  const double lane = 0.5 * def_.step_width;
+  const double error = std::abs(cross) <= lane ? 0.0 : cross - std::copysign(lane, cross);
+  const double ahead = std::max(def_.line_steer, -rel.dot(unit(aim)));
+  return std::clamp(std::atan2(-error, ahead), -def_.max_line_steer, def_.max_line_steer);
+}
+
 void FootstepDribble::line_up(const DribbleSituation& s, double aim, double behind, DribbleStep* out) const {
   // The ball foot is the one on the ball's side; it plays the ball from its
   // lane, the other foot steps one lane beside. Along the line the steps
   // left to the touch share the way evenly: k of them, odd when the ball
   // foot swings now, even when the other does.
-  const double turn = turn_toward(aim, s);
-  const double frame = s.stance_yaw + 0.5 * turn;
   const Eigen::Vector2d p_WBallNext =
       predict_rolling_ball(s.p_WBall, s.v_WBall, ball_, (1.0 + def_.touch_share) * s.step_time);
+  const double turn = turn_toward(aim + lane_steer(s, p_WBallNext, aim), s);
+  const double frame = s.stance_yaw + 0.5 * turn;
   const Eigen::Vector2d rel = p_WBallNext - behind * unit(aim) - s.p_WStance;
   const double to_touch = rel.dot(unit(frame));
   const double ball_lane = rel.dot(left_of(frame));
@@ -179,7 +200,13 @@ void FootstepDribble::line_up(const DribbleSituation& s, double aim, double behi
   int k = ball_foot_swings ? 3 : 2;
   while (to_touch / k > def_.step_length_range.y()) k += 2;
   const double lateral = ball_foot_swings ? ball_lane : ball_lane + sign * def_.step_width;
-  const Bounds b = bounds(s, def_.step_length_range.y());
+  Bounds b = bounds(s, def_.step_length_range.y());
+  // Standing with the ball at its toes, it steps back and to the ball's lane
+  // as from standing it may: within its own bounds, it would step on the spot.
+  if (def_.line_back > 0.0 && standing(b)) {
+    b.forward.x() = std::min(b.forward.x(), -def_.line_back);
+    b.outward = def_.round_width_range;
+  }
   out->kind = DribbleStep::Kind::kLineUp;
   out->footstep.yaw = s.stance_yaw + turn;
   const Eigen::Vector2d wanted = s.p_WStance + (to_touch / k) * unit(frame) + lateral * left_of(frame);
@@ -225,8 +252,10 @@ void FootstepDribble::approach(const DribbleSituation& s, const Eigen::Vector2d&
   const Eigen::Vector2d rel = body_of(s) - p_WBall;
   const double along = rel.dot(unit(aim)), cross = rel.dot(left_of(aim));
   Eigen::Vector2d p_WGoal = p_WBall - def_.behind_distance * unit(aim);
-  if (along > -def_.behind_distance + def_.side_pass_switch)
-    p_WGoal += (cross >= 0.0 ? 1.0 : -1.0) * def_.side_pass * left_of(aim);
+  const bool blocked = def_.side_pass_clearance > 0.0
+                           ? distance_to_segment(p_WBall, body_of(s), p_WGoal) < def_.side_pass_clearance
+                           : along > -def_.behind_distance + def_.side_pass_switch;
+  if (blocked) p_WGoal += (cross >= 0.0 ? 1.0 : -1.0) * def_.side_pass * left_of(aim);
   const bool round = def_.round_distance > 0.0 && (p_WGoal - body_of(s)).norm() <= def_.round_distance;
   // Stepping round from behind the ball, the way to its line is aside
   // (and back to at least round_behind): no need to go round by the side point.
@@ -243,13 +272,12 @@ void FootstepDribble::approach(const DribbleSituation& s, const Eigen::Vector2d&
   // turning on the spot finishes the turn (to within turn_resume): walking
   // off after one spot step would stop it again a step later. Stepping
   // round, the steps are short anyway: it stops only far off the aim.
-  const bool standing = std::abs(b.last_length) <= def_.spot_length + kLandingTolerance;
-  const bool stop = std::abs(error) > (standing && !round ? def_.turn_resume : def_.turn_in_place);
+  const bool stop = std::abs(error) > (standing(b) && !round ? def_.turn_resume : def_.turn_in_place);
   const double wanted_length = stop ? 0.0 : std::min(def_.step_length_range.y(), 0.5 * distance);
   const double length = std::clamp(wanted_length, std::max(0.0, b.forward.x()), b.forward.y());
   // The big turns only from standing: a spot turn straight from a moving step
   // is what the footstep walk does not land (footsteps-manoeuvre-hard).
-  const bool on_spot = length <= def_.spot_length && standing && (stop || !round);
+  const bool on_spot = length <= def_.spot_length && standing(b) && (stop || !round);
   const double max_turn = on_spot ? def_.spot_turn : def_.max_turn;
   const double turn = std::clamp(error, -max_turn, max_turn);
   out->kind = DribbleStep::Kind::kApproach;
@@ -280,21 +308,36 @@ DribbleStep FootstepDribble::plan(const DribbleSituation& s) const {
     const double turn = turn_toward(direction, s);
     // A ball that lies farther than a step gets a softer touch.
     const double reach = (p_WBallAtTouch - nominal_behind * unit(direction) - s.p_WStance).dot(unit(s.stance_yaw));
-    const double v_toe = toe_speed_for_travel(std::max(0.0, travel - def_.travel_correction * (reach - stride)));
-    const double behind = def_.landing_offset - def_.landing_follow * v_toe;
-    const Eigen::Vector2d p_WLanding = p_WBallAtTouch - behind * unit(direction);
-    if (inside(p_WLanding, s, turn, bounds(s, def_.max_touch_length))) {
-      touch(p_WBallAtTouch, direction, v_toe, &out);
-      out.footstep.p_W = p_WLanding;
-      out.footstep.yaw = s.stance_yaw + turn;
-      return out;
+    const double v_wanted = toe_speed_for_travel(std::max(0.0, travel - def_.travel_correction * (reach - stride)));
+    const Bounds b = bounds(s, def_.max_touch_length);
+    // Softer touches land the foot farther behind the ball (it follows
+    // through less): from standing, where the first step is short. (Walking,
+    // a softened touch is a reach for a ball that got ahead, and the toe
+    // misses it.)
+    constexpr int kSofter = 6;
+    const double v_least = def_.soften_to_fit && standing(b) ? def_.toe_speed_range.x() : v_wanted;
+    for (int i = 0; i <= kSofter; ++i) {
+      const double v_toe = v_wanted + (v_least - v_wanted) * i / kSofter;
+      const double behind = def_.landing_offset - def_.landing_follow * v_toe;
+      const Eigen::Vector2d p_WLanding = p_WBallAtTouch - behind * unit(direction);
+      if (inside(p_WLanding, s, turn, b)) {
+        touch(p_WBallAtTouch, direction, v_toe, &out);
+        out.footstep.p_W = p_WLanding;
+        out.footstep.yaw = s.stance_yaw + turn;
+        return out;
+      }
+      if (v_least == v_wanted) break;
     }
   }
   // 2. Behind the ball on its line, facing its way: line a foot up with it.
-  const Eigen::Vector2d rel = s.p_WStance - p_WBallAtTouch;
+  // (From between the feet: from the stance foot the walker would be on
+  // the line with one foot and off it with the next.)
+  const Eigen::Vector2d rel = body_of(s) - p_WBallAtTouch;
   const double along = rel.dot(unit(aim)), cross = rel.dot(left_of(aim));
-  if (along < -def_.line_behind && std::abs(cross) < def_.line_tolerance + def_.line_growth * -along &&
-      std::abs(off_aim) < def_.facing_tolerance) {
+  const double keep = s.lining_up ? def_.line_keep : 1.0;
+  if (along < -def_.line_behind / keep &&
+      std::abs(cross) < keep * (def_.line_tolerance + def_.line_growth * -along) &&
+      std::abs(off_aim) < keep * def_.facing_tolerance) {
     line_up(s, aim, nominal_behind, &out);
     return out;
   }

@@ -119,6 +119,7 @@ void SoccerTask::plan_dribble_step(const CharacterState& s, const BallState& bal
   d.p_WBall = ball.p_WBl.head<2>();
   d.v_WBall = ball.v_WBl.head<2>();
   d.p_WAim = target_W_;
+  d.lining_up = dribble_step_kind_ && *dribble_step_kind_ != DribbleStep::Kind::kApproach;
   const DribbleStep step = footsteps_.plan(d);
   if (step.kind == DribbleStep::Kind::kApproach && !kicks_.empty() &&
       (!dribble_step_kind_ || *dribble_step_kind_ != DribbleStep::Kind::kApproach))

@@ -6,11 +6,16 @@
 ///   d̂ = unit(aim − ball), turned at most max_direction from the stance foot
 ///   touch:   toe passes ball − contact_offset·d̂ at v_toe·d̂, lands at
 ///            ball − (landing_offset − landing_follow·v_toe)·d̂
-///   v_toe:   the toe speed whose launch law sends the ball `travel` [m]
+///   v_toe:   the toe speed whose launch law sends the ball `travel` [m],
+///            or softer where only a softer touch lands within the step's bounds
 ///   line-up: behind the ball on its line, the steps to the touch share the
-///            way evenly, the ball foot in the ball's lane
+///            way evenly, the ball foot in the ball's lane; the walker heads
+///            for that lane, keeps lining up near the edge of the line's cone
+///            (hysteresis), and from standing steps back to make room for a
+///            ball at its toes
 ///   approach: straight to a point behind the ball (beside it first when
-///            level with it or ahead), stopping to turn on the spot (or,
+///            the straight way passes the ball too near, or by how far
+///            behind it the walker is), stopping to turn on the spot (or,
 ///            opt-in, near the point: facing the aim, side and backward
 ///            steps round to it); the directions from between the feet,
 ///            spot turns only from standing
@@ -41,6 +46,7 @@ struct DribbleSituation {
   Eigen::Vector2d p_WBall = Eigen::Vector2d::Zero();    ///< [m], W
   Eigen::Vector2d v_WBall = Eigen::Vector2d::Zero();    ///< [m/s], W
   Eigen::Vector2d p_WAim = Eigen::Vector2d::Zero();     ///< where the ball should go [m], W
+  bool lining_up = false;                               ///< the last step lined up or touched
 };
 
 /// The step planned for it.
@@ -71,6 +77,8 @@ class FootstepDribble {
     double last_length = 0.0;  ///< the step that just ended, forward [m]
   };
   Bounds bounds(const DribbleSituation& s, double max_forward) const;
+  /// Whether the step that just ended was a step on the spot.
+  bool standing(const Bounds& b) const;
   /// The landing nearest `p_WWanted` within `b`, in the frame of the stance yaw plus half of `turn`.
   Eigen::Vector2d within(const Eigen::Vector2d& p_WWanted, const DribbleSituation& s, double turn,
                          const Bounds& b) const;
@@ -98,6 +106,8 @@ class FootstepDribble {
   Eigen::Vector2d round_landing(const DribbleSituation& s, const Eigen::Vector2d& p_WGoal, double turn,
                                 bool back_first, const Bounds& b) const;
   void touch(const Eigen::Vector2d& p_WBall, double direction, double v_toe, DribbleStep* out) const;
+  /// Lining up: the turn off the aim that heads the walker for the lane beside the ball's line [rad].
+  double lane_steer(const DribbleSituation& s, const Eigen::Vector2d& p_WBall, double aim) const;
   void line_up(const DribbleSituation& s, double aim, double behind, DribbleStep* out) const;
   void approach(const DribbleSituation& s, const Eigen::Vector2d& p_WBall, double aim, DribbleStep* out) const;
 

@@ -148,6 +148,25 @@ struct FootstepDribbleDef {
   /// line_tolerance + line_growth·(distance behind) [m]), facing within
   /// facing_tolerance of the aim [rad]: the steps line a foot up with it.
   double line_behind = 0.4, line_tolerance = 0.35, line_growth = 0.3, facing_tolerance = 0.7;
+  /// Once lining up (or touching), the walker keeps at it while within
+  /// line_keep times those tolerances (and line_behind / line_keep behind):
+  /// dropping out at the edge sent it round the ball again (1: no hysteresis).
+  double line_keep = 1.0;
+  /// Lining up, the walker heads for the lane beside the ball's line: the
+  /// aim turned by atan(lane error / line_steer distance), at most
+  /// max_line_steer [m], [rad] (0: it faces the aim and only its widths
+  /// move it across, ~2 cm a step).
+  double line_steer = 0.0, max_line_steer = 0.4;
+  /// Lining up from standing, a foot may step back up to line_back [m] and
+  /// change the width within round_width_range: with the ball at its toes it
+  /// makes room to touch it (0: it keeps the walking bounds and may step on
+  /// the spot for ever, its feet straddling the ball).
+  double line_back = 0.0;
+  /// From standing, a touch whose landing lies beyond the step's bounds is
+  /// softened (down to the least toe speed) until it lands within them: a
+  /// close ball is touched rather than stepped round. (Walking, softening
+  /// made reaches for a ball that had got ahead, and the toe missed it.)
+  bool soften_to_fit = false;
   /// Otherwise it walks straight to behind_distance behind the ball on its
   /// line — first to side_pass aside of that, on its side, while it is less
   /// than behind_distance − side_pass_switch behind the ball — arriving
@@ -157,6 +176,10 @@ struct FootstepDribbleDef {
   /// tighter than ~2 m while walking) [rad], [m], until it is within
   /// turn_resume of the way [rad].
   double behind_distance = 1.0, side_pass = 0.8, side_pass_switch = 0.3, arrive_distance = 0.3;
+  /// With side_pass_clearance > 0 the point beside comes first only when the
+  /// straight way to the point behind passes the ball closer than this [m]
+  /// (walking straight to a point, that way only clears further).
+  double side_pass_clearance = 0.0;
   double turn_in_place = 0.5, spot_turn = 0.39, spot_length = 0.05, turn_resume = 0.15;
   /// Stepping round (opt-in: round_distance > 0). Within round_distance of
   /// that point [m] the walker faces the aim and steps round to it instead:
