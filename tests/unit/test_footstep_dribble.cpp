@@ -80,6 +80,23 @@ TEST_CASE("footstep dribble: a ball in the swing foot's reach is touched toward 
   CHECK(std::abs(step.footstep.p_W.y() - s.p_WBall.y()) < 0.01);
 }
 
+TEST_CASE("footstep dribble: a ball nearer than a stride gets a harder touch only by travel_correction_near") {
+  FootstepDribbleDef def = shipped();
+  // The ball 0.55 m ahead of the stance foot, in the swing foot's lane: the
+  // foot reaches less far than a stride (0.9 of 0.45 m) to touch it.
+  const DribbleSituation s = walking({0.55, 0.2});
+  const double stride_travel = def.travel_strides * 2.0 * def.stride_share * def.step_length_range.y();
+  def.travel_correction_near = 0.0;
+  const FootstepDribble plain(def, BallParams{});
+  const DribbleStep stride_touch = plain.plan(s);
+  REQUIRE(stride_touch.kind == DribbleStep::Kind::kTouch);
+  CHECK(stride_touch.toe_speed == Approx(plain.toe_speed_for_travel(stride_travel)).margin(1e-6));
+  def.travel_correction_near = 0.5;
+  const DribbleStep harder = FootstepDribble(def, BallParams{}).plan(s);
+  REQUIRE(harder.kind == DribbleStep::Kind::kTouch);
+  CHECK(harder.toe_speed > stride_touch.toe_speed + 0.01);
+}
+
 TEST_CASE("footstep dribble: a ball out of reach is lined up, every step within the walk's bounds") {
   const FootstepDribbleDef def = shipped();
   const FootstepDribble planner(def, BallParams{});

@@ -308,7 +308,9 @@ DribbleStep FootstepDribble::plan(const DribbleSituation& s) const {
     const double turn = turn_toward(direction, s);
     // A ball that lies farther than a step gets a softer touch.
     const double reach = (p_WBallAtTouch - nominal_behind * unit(direction) - s.p_WStance).dot(unit(s.stance_yaw));
-    const double v_wanted = toe_speed_for_travel(std::max(0.0, travel - def_.travel_correction * (reach - stride)));
+    const double beyond = reach - stride;  // how much farther than a stride the foot reaches
+    const double correction = beyond > 0.0 ? def_.travel_correction : def_.travel_correction_near;
+    const double v_wanted = toe_speed_for_travel(std::max(0.0, travel - correction * beyond));
     const Bounds b = bounds(s, def_.max_touch_length);
     // Softer touches land the foot farther behind the ball (it follows
     // through less): from standing, where the first step is short. (Walking,

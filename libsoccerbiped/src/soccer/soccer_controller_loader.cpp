@@ -100,6 +100,7 @@ const Fields<FootstepDribbleDef>& footstep_dribble_fields() {
       {"toe_speed_range", &F::toe_speed_range}, {"travel_strides", &F::travel_strides, C::kPositive},
       {"stride_share", &F::stride_share, C::kPositive},
       {"travel_correction", &F::travel_correction, C::kNonNegative},
+      {"travel_correction_near", &F::travel_correction_near, C::kNonNegative},
       {"max_direction", &F::max_direction, C::kNonNegative},
       {"line_behind", &F::line_behind, C::kNonNegative}, {"line_tolerance", &F::line_tolerance, C::kNonNegative}, {"line_growth", &F::line_growth, C::kNonNegative},
       {"facing_tolerance", &F::facing_tolerance, C::kPositive}, {"line_keep", &F::line_keep, C::kPositive},

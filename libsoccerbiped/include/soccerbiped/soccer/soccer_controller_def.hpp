@@ -142,6 +142,9 @@ struct FootstepDribbleDef {
   /// stride_share of the longest step, less travel_correction times how much
   /// farther than that the touching foot has to reach [m].
   double travel_strides = 1.0, stride_share = 0.9, travel_correction = 0.5;
+  /// For a ball nearer than that the touch is harder by travel_correction_near
+  /// times how much nearer (0: no harder than a stride's touch).
+  double travel_correction_near = 0.5;
   /// The touch's direction stays within this of the stance foot's yaw [rad].
   double max_direction = 0.4;
   /// Behind the ball by line_behind or more and on its line (|cross| <
