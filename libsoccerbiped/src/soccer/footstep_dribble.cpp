@@ -288,6 +288,39 @@ void FootstepDribble::approach(const DribbleSituation& s, const Eigen::Vector2d&
   out->footstep.p_W = walkable(p_WCleared, out->footstep.yaw, p_WBall, s, turn, b);
 }
 
+bool FootstepDribble::try_touch(const DribbleSituation& s, const Eigen::Vector2d& p_WBallAtTouch, double off_aim,
+                                double travel, double nominal_behind, DribbleStep* out) const {
+  const double stride = def_.step_length_range.y() * def_.stride_share;
+  const double direction = s.stance_yaw + std::clamp(off_aim, -def_.max_direction, def_.max_direction);
+  const double turn = turn_toward(direction, s);
+  // A ball that lies farther than a stride gets a softer touch (a nearer one
+  // a harder touch by travel_correction_near).
+  const double reach = (p_WBallAtTouch - nominal_behind * unit(direction) - s.p_WStance).dot(unit(s.stance_yaw));
+  const double beyond = reach - stride;  // how much farther than a stride the foot reaches
+  const double correction = beyond > 0.0 ? def_.travel_correction : def_.travel_correction_near;
+  const double v_wanted = toe_speed_for_travel(std::max(0.0, travel - correction * beyond));
+  const Bounds b = bounds(s, def_.max_touch_length);
+  // Softer touches land the foot farther behind the ball (it follows
+  // through less): from standing, where the first step is short. (Walking,
+  // a softened touch is a reach for a ball that got ahead, and the toe
+  // misses it.)
+  constexpr int kSofter = 6;
+  const double v_least = def_.soften_to_fit && standing(b) ? def_.toe_speed_range.x() : v_wanted;
+  for (int i = 0; i <= kSofter; ++i) {
+    const double v_toe = v_wanted + (v_least - v_wanted) * i / kSofter;
+    const double behind = def_.landing_offset - def_.landing_follow * v_toe;
+    const Eigen::Vector2d p_WLanding = p_WBallAtTouch - behind * unit(direction);
+    if (inside(p_WLanding, s, turn, b)) {
+      touch(p_WBallAtTouch, direction, v_toe, out);
+      out->footstep.p_W = p_WLanding;
+      out->footstep.yaw = s.stance_yaw + turn;
+      return true;
+    }
+    if (v_least == v_wanted) break;
+  }
+  return false;
+}
+
 DribbleStep FootstepDribble::plan(const DribbleSituation& s) const {
   DribbleStep out;
   const double t_touch = def_.touch_share * s.step_time;
@@ -303,34 +336,9 @@ DribbleStep FootstepDribble::plan(const DribbleSituation& s) const {
   const double nominal_behind = def_.landing_offset - def_.landing_follow * toe_speed_for_travel(travel);
 
   // 1. This foot reaches the ball: play it toward the aim (as far as the foot can turn).
-  if (std::abs(off_aim) <= def_.max_direction + def_.max_turn) {
-    const double direction = s.stance_yaw + std::clamp(off_aim, -def_.max_direction, def_.max_direction);
-    const double turn = turn_toward(direction, s);
-    // A ball that lies farther than a step gets a softer touch.
-    const double reach = (p_WBallAtTouch - nominal_behind * unit(direction) - s.p_WStance).dot(unit(s.stance_yaw));
-    const double beyond = reach - stride;  // how much farther than a stride the foot reaches
-    const double correction = beyond > 0.0 ? def_.travel_correction : def_.travel_correction_near;
-    const double v_wanted = toe_speed_for_travel(std::max(0.0, travel - correction * beyond));
-    const Bounds b = bounds(s, def_.max_touch_length);
-    // Softer touches land the foot farther behind the ball (it follows
-    // through less): from standing, where the first step is short. (Walking,
-    // a softened touch is a reach for a ball that got ahead, and the toe
-    // misses it.)
-    constexpr int kSofter = 6;
-    const double v_least = def_.soften_to_fit && standing(b) ? def_.toe_speed_range.x() : v_wanted;
-    for (int i = 0; i <= kSofter; ++i) {
-      const double v_toe = v_wanted + (v_least - v_wanted) * i / kSofter;
-      const double behind = def_.landing_offset - def_.landing_follow * v_toe;
-      const Eigen::Vector2d p_WLanding = p_WBallAtTouch - behind * unit(direction);
-      if (inside(p_WLanding, s, turn, b)) {
-        touch(p_WBallAtTouch, direction, v_toe, &out);
-        out.footstep.p_W = p_WLanding;
-        out.footstep.yaw = s.stance_yaw + turn;
-        return out;
-      }
-      if (v_least == v_wanted) break;
-    }
-  }
+  if (std::abs(off_aim) <= def_.max_direction + def_.max_turn &&
+      try_touch(s, p_WBallAtTouch, off_aim, travel, nominal_behind, &out))
+    return out;
   // 2. Behind the ball on its line, facing its way: line a foot up with it.
   // (From between the feet: from the stance foot the walker would be on
   // the line with one foot and off it with the next.)

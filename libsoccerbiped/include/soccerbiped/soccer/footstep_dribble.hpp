@@ -106,6 +106,11 @@ class FootstepDribble {
   Eigen::Vector2d round_landing(const DribbleSituation& s, const Eigen::Vector2d& p_WGoal, double turn,
                                 bool back_first, const Bounds& b) const;
   void touch(const Eigen::Vector2d& p_WBall, double direction, double v_toe, DribbleStep* out) const;
+  /// The touch this foot can make, toward the aim as far as the foot turns,
+  /// sending the ball `travel` [m] (softer for a farther ball); false when
+  /// its landing is outside the step's bounds.
+  bool try_touch(const DribbleSituation& s, const Eigen::Vector2d& p_WBallAtTouch, double off_aim, double travel,
+                 double nominal_behind, DribbleStep* out) const;
   /// Lining up: the turn off the aim that heads the walker for the lane beside the ball's line [rad].
   double lane_steer(const DribbleSituation& s, const Eigen::Vector2d& p_WBall, double aim) const;
   void line_up(const DribbleSituation& s, double aim, double behind, DribbleStep* out) const;
