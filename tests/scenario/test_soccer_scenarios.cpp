@@ -329,6 +329,31 @@ TEST_CASE("ball-aware FEL learns ball steps and impacts apart and leaves a walk 
   CHECK(learned(f, 2 * per_context, f.channels()) > 50);
 }
 
+TEST_CASE("a ball met on the way, not by a planned touch, is reported as an unplanned contact", "[scenario][soccer]") {
+  // The ball in the right foot's lane 0.6 m ahead: the footstep dribble's
+  // entry steps are the walk's own (nothing is planned yet), and the first
+  // right swing meets it at walking speed.
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  Scenario s = dribble(backend, {0.6, -0.1}, {20.6, 0.0});
+  s.character = human_feet_character();
+  s.controller = capture_point_walk_controller(s.character);
+  s.soccer = load_soccer_controller_file(SOCCERBIPED_SOURCE_DATA_DIR "/controllers/dribble_footstep.json");
+  s.duration = 3.0;
+  const ScenarioReport r = run_scenario(s, backends());
+  REQUIRE(r.ball);
+  REQUIRE(r.ball->first_touch_time);
+  REQUIRE_FALSE(r.unplanned_contacts.empty());
+  const BallContact& c = r.unplanned_contacts.front();
+  // The ball's first touch (the runner's own record) is that contact.
+  CHECK(c.time == Approx(*r.ball->first_touch_time).margin(1e-9));
+  CHECK(c.time < 2.0);  // within the entry steps (two, ~0.5 s each)
+  CHECK(c.leg == Side::kRight);
+  CHECK(c.foot_speed > 1.0);  // an unshaped swing, not a soft touch
+  CHECK((c.p_WBall.head<2>() - Eigen::Vector2d(0.6, -0.1)).norm() < 0.02);
+  for (const KickRecord& t : r.tap_launches) CHECK(t.contact_time != c.time);
+}
+
 TEST_CASE("the footstep dribble plays the ball with soft touches and keeps it close where taps launch it hard",
           "[scenario][soccer]") {
   // The default dribble's start, a ball 1.5 m ahead and a goal 20 m beyond:
@@ -351,6 +376,8 @@ TEST_CASE("the footstep dribble plays the ball with soft touches and keeps it cl
   REQUIRE(r.ball);
   CHECK(r.ball->max_distance_from_com <= 1.4);
   REQUIRE(r.tap_launches.size() >= 5);
+  // Every contact was a planned touch: the report counts none as unplanned.
+  CHECK(r.unplanned_contacts.empty());
   // The dribbling touches (the last two are the shot, planned past the goal).
   std::vector<double> launches;
   for (std::size_t i = 0; i + 2 < r.tap_launches.size(); ++i) launches.push_back(r.tap_launches[i].ball_speed);

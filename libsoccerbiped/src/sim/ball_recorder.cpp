@@ -2,18 +2,15 @@
 
 #include <algorithm>
 
+#include "soccerbiped/soccer/ball_contact.hpp"
+
 namespace soccerbiped {
-namespace {
-
-constexpr double kTouchGap = 0.05;  // contacts closer than this are one touch [s]
-
-}  // namespace
 
 void BallRecorder::record(double now, const BallState& ball, const Eigen::Vector3d& p_WCom, bool before_goal) {
   BallReport& r = report_;
   r.max_speed = std::max(r.max_speed, ball.v_WBl.norm());
   const bool touching = ball.from_character_W.squaredNorm() > 0.0;
-  if (touching && !touching_ && now - last_touch_time_ > kTouchGap) {
+  if (touching && !touching_ && now - last_touch_time_ > kBallContactGap) {
     ++r.touches;
     if (!r.first_touch_time) r.first_touch_time = now;
   }

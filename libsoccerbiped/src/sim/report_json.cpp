@@ -87,7 +87,16 @@ json task_json(const ScenarioReport& r) {
                         {"foot_speed", t.foot_speed},
                         {"ball_speed", t.ball_speed},
                         {"launch_direction", t.launch_direction}});
-  return {{"re_approaches", r.re_approaches}, {"taps", r.taps}, {"tap_launches", std::move(launches)}};
+  json unplanned = json::array();
+  for (const BallContact& c : r.unplanned_contacts)
+    unplanned.push_back({{"time", c.time},
+                         {"leg", c.leg == Side::kLeft ? "left" : "right"},
+                         {"foot_speed", c.foot_speed},
+                         {"ball", {c.p_WBall.x(), c.p_WBall.y()}}});
+  return {{"re_approaches", r.re_approaches},
+          {"taps", r.taps},
+          {"tap_launches", std::move(launches)},
+          {"unplanned_contacts", std::move(unplanned)}};
 }
 
 }  // namespace

@@ -297,6 +297,7 @@ ScenarioReport ScenarioRun::report() const {
   if (task_) {
     r.re_approaches = task_->re_approaches();
     r.taps = task_->taps();
+    r.unplanned_contacts = task_->unplanned_contacts();
     r.kick = kick_recorder_->kick();
     r.tap_launches = kick_recorder_->taps();
   }

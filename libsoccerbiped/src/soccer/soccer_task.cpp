@@ -71,7 +71,7 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
   if (walk.steps_taken != last_steps_) on_touchdown(s, ball, walk);
   // The swing foot's lateral direction: left of the heading the walk steers to.
   const Eigen::Vector2d left(-std::sin(walk.heading_reference), std::cos(walk.heading_reference));
-  observe_contact(s, ball, left);
+  observe_contact(s, ball, walk, left);
   if (footstep_dribble()) observe_touch(s, ball, walk);
   update_dribble_phase();
   if (phase_ == TaskPhase::kDone && !done_heading_) done_heading_ = walk.heading_reference;
@@ -264,9 +264,32 @@ double SoccerTask::stride_scale_for(double ahead, double next_step, Side swing, 
   return std::clamp(to_go / (steps * next_step), k.stride_scale_range.x(), k.stride_scale_range.y());
 }
 
-void SoccerTask::observe_contact(const CharacterState& s, const BallState& ball, const Eigen::Vector2d& left) {
-  // Ball contact: kick bookkeeping, and the dribble's short gain boost.
-  const bool touching = leg_touches_ball(s, Side::kLeft) || leg_touches_ball(s, Side::kRight);
+bool SoccerTask::contact_planned(Side leg, const GaitStatus& walk) const {
+  if (kick_.active() && !kicks_.empty() && kicks_.back().leg == leg) return true;  // a kick or a tap
+  return footstep_dribble() && dribble_step_ && dribble_step_->touch && walk.swing == leg;  // a touch
+}
+
+void SoccerTask::observe_contact(const CharacterState& s, const BallState& ball, const GaitStatus& walk,
+                                 const Eigen::Vector2d& left) {
+  // Ball contact: kick bookkeeping, the dribble's short gain boost, and the
+  // contacts nothing planned (a leg's new contact outside its kick or touch).
+  bool touching = false;
+  for (Side leg : {Side::kLeft, Side::kRight}) {
+    const int i = index_of(leg);
+    const bool now = leg_touches_ball(s, leg);
+    const bool new_contact = now && !leg_touching_[i] && s.time - leg_last_contact_[i] > kBallContactGap;
+    if (new_contact && !contact_planned(leg, walk)) {
+      BallContact c;
+      c.time = s.time;
+      c.leg = leg;
+      c.foot_speed = s.bodies[toe_body_[i]].v_WB.norm();
+      c.p_WBall = ball.p_WBl;
+      unplanned_contacts_.push_back(c);
+    }
+    if (now) leg_last_contact_[i] = s.time;
+    leg_touching_[i] = now;
+    touching = touching || now;
+  }
   if (touching && !touching_) boost_until_ = s.time + def_.dribble.boost_time;
   touching_ = touching;
   if (!kick_.active() || kicks_.empty()) return;

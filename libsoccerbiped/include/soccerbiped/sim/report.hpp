@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "soccerbiped/soccer/ball_contact.hpp"
 #include "soccerbiped/soccer/goal.hpp"
 #include "soccerbiped/soccer/kick_record.hpp"
 
@@ -81,6 +82,7 @@ struct ScenarioReport {
   std::optional<Eigen::Vector2d> goal_normal_W;
   int re_approaches = 0, taps = 0;
   std::vector<KickRecord> tap_launches;  ///< dribble: every tap that touched the ball, in order
+  std::vector<BallContact> unplanned_contacts;  ///< every foot–ball contact no kick, tap or touch planned
 
   /// Mean horizontal speed of the COM along `heading` over [t0, t1] [m/s].
   double mean_speed_along(double heading, double t0, double t1) const;

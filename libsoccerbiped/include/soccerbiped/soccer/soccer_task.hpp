@@ -16,6 +16,7 @@
 #include "soccerbiped/soccer/footstep_dribble.hpp"
 #include "soccerbiped/model/character_model.hpp"
 #include "soccerbiped/model/character_state.hpp"
+#include "soccerbiped/soccer/ball_contact.hpp"
 #include "soccerbiped/soccer/kick_record.hpp"
 #include "soccerbiped/soccer/kick_step.hpp"
 #include "soccerbiped/soccer/soccer_controller_def.hpp"
@@ -66,6 +67,8 @@ class SoccerTask {
   int re_approaches() const { return re_approaches_; }
   int taps() const { return taps_; }
   const std::vector<KickRecord>& kicks() const { return kicks_; }
+  /// Every foot–ball contact no kick, tap or touch planned, in order.
+  const std::vector<BallContact>& unplanned_contacts() const { return unplanned_contacts_; }
   /// True from the tick a kick's ball contact ends.
   bool kicked() const { return kicked_; }
   const ApproachOutput& approach() const { return approach_; }
@@ -80,7 +83,10 @@ class SoccerTask {
   void plan_step(const CharacterState& s, const BallState& ball, const GaitStatus& walk, double next_step);
   void start_kick(const CharacterState& s, const BallState& ball, const GaitStatus& walk);
   double stride_scale_for(double ahead, double next_step, Side swing, const CharacterState& s) const;
-  void observe_contact(const CharacterState& s, const BallState& ball, const Eigen::Vector2d& left);
+  void observe_contact(const CharacterState& s, const BallState& ball, const GaitStatus& walk,
+                       const Eigen::Vector2d& left);
+  /// Whether a contact of `leg` now is one a kick, tap or touch planned.
+  bool contact_planned(Side leg, const GaitStatus& walk) const;
   void update_dribble_phase();
   bool footstep_dribble() const { return skill_ == SoccerSkill::kDribble && def_.footstep_dribble.enabled; }
   void plan_dribble_step(const CharacterState& s, const BallState& ball, const GaitStatus& walk);
@@ -120,6 +126,9 @@ class SoccerTask {
   bool tap_this_step_ = false;
   double boost_until_ = -1.0;
   bool touching_ = false;
+  std::array<bool, 2> leg_touching_{false, false};  ///< by side, the tick before
+  std::array<double, 2> leg_last_contact_{-1.0, -1.0};  ///< by side, the last tick touching the ball [s]
+  std::vector<BallContact> unplanned_contacts_;
   bool kicked_ = false;
   bool finished_ = false;
   int re_approaches_ = 0;
