@@ -44,6 +44,15 @@ Scenario dribble(const std::string& backend, Eigen::Vector2d ball, Eigen::Vector
   return s;
 }
 
+// The dribble planned in footsteps, on the footstep walk and the human-feet character.
+Scenario footstep_dribble(const std::string& backend, Eigen::Vector2d ball, Eigen::Vector2d goal) {
+  Scenario s = dribble(backend, ball, goal);
+  s.character = human_feet_character();
+  s.controller = capture_point_walk_controller(s.character);
+  s.soccer = load_soccer_controller_file(SOCCERBIPED_SOURCE_DATA_DIR "/controllers/dribble_footstep.json");
+  return s;
+}
+
 }  // namespace
 
 TEST_CASE("the penalty kick: ball 3 m ahead, goal 11 m beyond it", "[scenario][soccer]") {
@@ -335,10 +344,7 @@ TEST_CASE("a ball met on the way, not by a planned touch, is reported as an unpl
   // right swing meets it at walking speed.
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);
-  Scenario s = dribble(backend, {0.6, -0.1}, {20.6, 0.0});
-  s.character = human_feet_character();
-  s.controller = capture_point_walk_controller(s.character);
-  s.soccer = load_soccer_controller_file(SOCCERBIPED_SOURCE_DATA_DIR "/controllers/dribble_footstep.json");
+  Scenario s = footstep_dribble(backend, {0.6, -0.1}, {20.6, 0.0});
   s.duration = 3.0;
   const ScenarioReport r = run_scenario(s, backends());
   REQUIRE(r.ball);
@@ -364,10 +370,7 @@ TEST_CASE("the footstep dribble plays the ball with soft touches and keeps it cl
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);
   const ScenarioReport taps = run_scenario(dribble(backend, {1.5, 0.0}, {21.5, 0.0}), backends());
-  Scenario s = dribble(backend, {1.5, 0.0}, {21.5, 0.0});
-  s.character = human_feet_character();
-  s.controller = capture_point_walk_controller(s.character);
-  s.soccer = load_soccer_controller_file(SOCCERBIPED_SOURCE_DATA_DIR "/controllers/dribble_footstep.json");
+  Scenario s = footstep_dribble(backend, {1.5, 0.0}, {21.5, 0.0});
   s.duration = 60.0;
   const ScenarioReport r = run_scenario(s, backends());
   CHECK_FALSE(r.fell);
