@@ -222,6 +222,8 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
   sb_cli_test("eval: unknown solver" ${_e} 2 "--solver: lcp: unknown solver \\(expected exact or iterative\\)" ${_wp} --solver lcp)
   sb_cli_test("eval: negative solver iterations" ${_e} 2 "--solver-iterations: must be in \\[1, 10000\\]" ${_wp} --solver-iterations -1)
   sb_cli_test("eval: a skill for a walk family" ${_e} 2 "--skill: k.json: the walk-push family runs no skill" ${_wp} --skill k.json)
+  sb_cli_test("eval: a zero gain scale" ${_e} 2 "--gain-scale: must be in \\(0, 100\\], got 0" ${_wp} --gain-scale 0)
+  sb_cli_test("eval: learning neither on nor off" ${_e} 2 "--fel: yes: expected on or off" ${_wp} --fel yes)
   sb_cli_test("eval: a step too coarse" ${_e} 2 "--dt: must be in \\[1e-05, 0.01\\] s, got 0.5" ${_wp} --dt 0.5)
   sb_cli_test("eval: unreadable walk controller" ${_e} 2 "--walk-controller: /no/such/walk.json: cannot open file for reading"
     ${_wp} --walk-controller /no/such/walk.json)
@@ -259,6 +261,12 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
       -DPROGRAM=$<TARGET_FILE:soccerbiped-eval> -DKICK=$<TARGET_FILE:soccerbiped-kick>
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/eval/replay -P ${CMAKE_CURRENT_SOURCE_DIR}/eval/eval_replay.cmake)
     set_tests_properties("eval: a kick trial's replay command repeats it" PROPERTIES LABELS eval)
+    add_test(NAME "eval: a low-gain, learning kick trial's replay command repeats its gains and learning"
+      COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:soccerbiped-eval> -DKICK=$<TARGET_FILE:soccerbiped-kick>
+      "-DEXTRA=--gain-scale 0.8 --fel on" -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/eval/replay_gains
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/eval/eval_replay.cmake)
+    set_tests_properties("eval: a low-gain, learning kick trial's replay command repeats its gains and learning"
+      PROPERTIES LABELS eval)
   endif()
 endif()
 

@@ -57,6 +57,8 @@ struct RunOptions {
   std::optional<double> dt;
   std::string solver = "exact";
   int solver_iterations = 0;
+  std::optional<double> gain_scale;
+  std::string fel;  // "", on or off
   std::string walk_controller, skill;
   std::string launcher = "local";
   int slurm_tasks = 0;  // 0: one per trial, at most 64
@@ -80,6 +82,8 @@ std::vector<std::string> task_run_args(const RunOptions& o) {
   if (o.dt) add("--dt", fmt::format("{}", *o.dt));
   add("--solver", o.solver);
   if (o.solver_iterations > 0) add("--solver-iterations", std::to_string(o.solver_iterations));
+  if (o.gain_scale) add("--gain-scale", fmt::format("{}", *o.gain_scale));
+  add("--fel", o.fel);
   return a;
 }
 
@@ -149,6 +153,14 @@ RunOverrides run_overrides(const RunOptions& o, const FamilyDef& family) {
   }
   r.solver = o.solver;
   r.solver_iterations = o.solver_iterations;
+  if (o.gain_scale) {
+    if (!(*o.gain_scale > 0 && *o.gain_scale <= kMaxGainScale))
+      throw DataError("--gain-scale", "", fmt::format("must be in (0, {}], got {}", kMaxGainScale, *o.gain_scale));
+    r.gain_scale = o.gain_scale;
+  }
+  if (o.fel == "on") r.fel = true;
+  else if (o.fel == "off") r.fel = false;
+  else if (!o.fel.empty()) throw DataError("--fel", o.fel, "expected on or off");
   WorldConfig probe;
   apply_solver_options(o.solver, o.solver_iterations, &probe);  // bad values fail here, not in every trial
   if (!o.skill.empty() && family.skill.empty())
@@ -277,7 +289,7 @@ int eval(const BackendRegistry& backends, int argc, char** argv) {
   for (const FamilyDef& f : families()) families_list += "\n  " + f.name + ": " + f.summary;
 
   RunOptions o;
-  double duration = 0.0, dt = 0.0;
+  double duration = 0.0, dt = 0.0, gain_scale = 1.0;
   CLI::App* run = app.add_subcommand("run", "run N trials of a family; families:" + families_list);
   run->add_option("--family", o.family, "scenario family")->required();
   run->add_option("--trials", o.trials, "trials per engine (push-bisect: that many evenly spaced directions)")
@@ -302,6 +314,8 @@ int eval(const BackendRegistry& backends, int argc, char** argv) {
   run->add_option("--solver", o.solver, "contact solver: exact|iterative (ODE's QuickStep; cheaper, less exact)")
       ->capture_default_str();
   run->add_option("--solver-iterations", o.solver_iterations, "iterations of an iterative solver (default 50)");
+  run->add_option("--gain-scale", gain_scale, "multiply every PD gain of every run (e.g. 0.6 for the seed's low gains)");
+  run->add_option("--fel", o.fel, "feedback error learning in every run: on|off (default: the controller's)");
   run->add_option("--walk-controller", o.walk_controller, "walk controller file of every run (default built in)");
   run->add_option("--skill", o.skill, "skill file of the kick or dribble families (default built in)");
   run->add_option("--launcher", o.launcher,
@@ -330,6 +344,7 @@ int eval(const BackendRegistry& backends, int argc, char** argv) {
       if (*run) {
         if (run->count("--duration")) o.duration = duration;
         if (run->count("--dt")) o.dt = dt;
+        if (run->count("--gain-scale")) o.gain_scale = gain_scale;
         return run_command(o, backends);
       }
       if (*check) return check_command(check_inputs);

@@ -35,6 +35,8 @@ void RunOverrides::apply(Scenario* s) const {
   if (skill) s->soccer = *skill;
   s->contact = contact;
   if (dt) s->dt = *dt;
+  if (gain_scale) s->gain_scale = *gain_scale;
+  if (fel) s->fel = *fel;
   apply_solver_options(solver, solver_iterations, &s->world);
 }
 
@@ -45,6 +47,8 @@ std::string RunOverrides::replay_options(ReplayProgram program) const {
   if (dt) options += fmt::format(" --dt {}", *dt);  // the shortest text that reads back as the same double
   if (solver != "exact") options += " --solver " + solver;
   if (solver_iterations > 0) options += fmt::format(" --solver-iterations {}", solver_iterations);
+  if (gain_scale) options += fmt::format(" --gain-scale {}", *gain_scale);
+  if (fel) options += *fel ? " --fel on" : " --fel off";
   if (!walk_path.empty())
     options += (program == ReplayProgram::kWalk ? " --controller " : " --walk-controller ") + walk_path;
   if (!skill_path.empty()) options += " --controller " + skill_path;

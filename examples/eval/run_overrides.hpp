@@ -1,7 +1,7 @@
 #pragma once
 // What a batch changes in every trial's run on top of its family's own setup,
 // from the command line: the balance strategy, the feet's contact model, the
-// time step, and the walk and skill files. One struct applies them to the
+// time step, the gains and learning, and the walk and skill files. One struct applies them to the
 // scenario and writes them into the replay command, so a trial's replay
 // repeats it with the same files (an optimiser's candidates are such files).
 
@@ -24,6 +24,8 @@ struct RunOverrides {
   std::optional<double> dt;                      ///< --dt: physics and control step [s]
   std::string solver = "exact";                  ///< --solver: exact or iterative (ODE's QuickStep)
   int solver_iterations = 0;                     ///< --solver-iterations (0: the world's default)
+  std::optional<double> gain_scale;              ///< --gain-scale: multiplies every PD gain
+  std::optional<bool> fel;                       ///< --fel on|off: feedback error learning
   /// --walk-controller: the walk file's text and where it came from. Kept as
   /// text: a walk file is read for the character it drives, which --balance may change.
   std::string walk_json, walk_path;
@@ -31,7 +33,7 @@ struct RunOverrides {
   std::optional<SoccerControllerDef> skill;
   std::string skill_path;
 
-  /// Sets the scenario's walk, skill, balance, contact and step. Call it after
+  /// Sets the scenario's walk, skill, balance, contact, step, gains and learning. Call it after
   /// the family has set everything else. Throws DataError naming the option.
   void apply(Scenario* scenario) const;
   /// The options that repeat these overrides, each with a leading space.

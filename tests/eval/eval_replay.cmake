@@ -1,11 +1,27 @@
 # A trial's replay command reproduces it exactly: run one kick trial, run its
 # replay command with the kick program, and compare the two reports.
-# Inputs: PROGRAM (soccerbiped-eval), KICK (soccerbiped-kick), WORK_DIR.
+# Inputs: PROGRAM (soccerbiped-eval), KICK (soccerbiped-kick), WORK_DIR;
+# optional EXTRA: run options (one string) the replay must repeat, and which
+# must change the trial (else the test would pass with them ignored).
 include(${CMAKE_CURRENT_LIST_DIR}/eval_common.cmake)
 file(MAKE_DIRECTORY ${WORK_DIR})
-eval_run(${WORK_DIR}/trial run --family kick --trials 1 --backend ode --seed 3 --jobs 1)
+separate_arguments(extra UNIX_COMMAND "${EXTRA}")
+eval_run(${WORK_DIR}/trial run --family kick --trials 1 --backend ode --seed 3 --jobs 1 ${extra})
 file(READ ${WORK_DIR}/trial.jsonl record)
 string(JSON replay GET "${record}" replay)
+if(extra)
+  string(FIND "${replay}" " ${EXTRA}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "the replay '${replay}' does not repeat '${EXTRA}'")
+  endif()
+  eval_run(${WORK_DIR}/plain run --family kick --trials 1 --backend ode --seed 3 --jobs 1)
+  file(READ ${WORK_DIR}/plain.jsonl plain)
+  string(JSON a GET "${record}" report ball end)
+  string(JSON b GET "${plain}" report ball end)
+  if(a STREQUAL b)
+    message(FATAL_ERROR "'${EXTRA}' left the trial unchanged: the ball ends at ${a} either way")
+  endif()
+endif()
 separate_arguments(args UNIX_COMMAND "${replay}")
 list(POP_FRONT args program)
 if(NOT program STREQUAL "soccerbiped-kick")
