@@ -10,7 +10,9 @@
 #include "soccerbiped/control/ball_impact.hpp"
 #include "soccerbiped/model/character_loader.hpp"
 #include "soccerbiped/model/data_error.hpp"
+#include "soccerbiped/control/fel_channels.hpp"
 #include "soccerbiped/control/feedback_error_learning.hpp"
+#include "soccerbiped/control/leg_joints.hpp"
 #include "soccerbiped/control/walk_controller.hpp"
 #include "soccerbiped/control/walk_controller_loader.hpp"
 
@@ -266,4 +268,40 @@ TEST_CASE("ball-aware FEL adds tables for ball steps and impacts") {
   CHECK(WalkController(default_character(), def, 1.0 / 2000.0).initial_memory().fel.learner.channels() == states * per_state);
   def.fel.ball_aware = true;
   CHECK(WalkController(default_character(), def, 1.0 / 2000.0).initial_memory().fel.learner.channels() == 2 * states * per_state + per_state);
+}
+
+TEST_CASE("FEL learns the virtual torso's torque only with learn_torso; the footstep walk's file keeps it off") {
+  const CharacterModel& model = default_character();
+  const LegJoints legs = find_leg_joints(model, "test");
+  const int torso = static_cast<int>(model.joints.size());  // the virtual torso's channel index
+  int arm = -1;  // a joint that learns in any stance: in neither leg
+  for (int j = 0; j < torso && arm < 0; ++j)
+    if (!legs.in_leg[0][j] && !legs.in_leg[1][j] && j != model.root) arm = j;
+  REQUIRE(arm >= 0);
+  const auto learned = [&](bool learn_torso, int joint) {
+    WalkControllerDef def = default_walk_controller(model);
+    def.fel.enabled = true;
+    def.fel.min_gravity_ratio = 0.0;  // every joint may learn
+    def.fel.learn_torso = learn_torso;
+    const FelChannels channels(model, def, legs);
+    FelMemory memory = channels.initial_memory();
+    FelTick tick;
+    tick.q_WC = Eigen::Quaterniond::Identity();
+    tick.steady = true;
+    // Feedback of 10 N·m about x at every phase, over a cycle and a half.
+    for (int i = 0; i <= 150; ++i) {
+      tick.phase = std::fmod(i / 100.0, 1.0);
+      Eigen::Vector3d tau_W(10.0, 0.0, 0.0);
+      channels.apply(joint, tick, memory, &tau_W);
+    }
+    return memory.learner.feedforward(channels.channel(joint, tick), 0.25).x();
+  };
+  CHECK(learned(true, torso) > 0.5);
+  CHECK(learned(false, torso) == 0.0);
+  CHECK(learned(false, arm) > 0.5);  // the other servos still learn
+
+  CHECK(default_walk_controller(model).fel.learn_torso);
+  const WalkControllerDef footstep =
+      parse_walk_controller(capture_point_walk_controller_json(), "walk.json", human_feet_character());
+  CHECK_FALSE(footstep.fel.learn_torso);
 }

@@ -124,8 +124,9 @@ void FelChannels::apply(int j, const FelTick& t, FelMemory& memory, Eigen::Vecto
   Eigen::Vector3d ff_C = memory.learner.feedforward(ch, t.phase);
   // The swing leg learns only in the air: once its foot is down, its errors
   // are the ground's doing, as in the stance leg.
+  const bool torso = j == joints_;
   const bool may_observe =
-      t.steady && (j == joints_ || !legs_.in_leg[index_of(other(t.stance))][j] || t.swing_foot_airborne);
+      t.steady && (torso ? def_.learn_torso : (!legs_.in_leg[index_of(other(t.stance))][j] || t.swing_foot_airborne));
   if (t.in_impact) {
     // After an impact the feedback is the impact's: learn it per N·s over
     // the time since contact, and leave the phase tables ball-free.

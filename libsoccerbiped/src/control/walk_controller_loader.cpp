@@ -258,6 +258,7 @@ void read_fel(const JsonNode& f, FelDef* fel) {
   read_checked(f, "max_heading_error", &fel->max_heading_error, [](double v) { return v > 0 && v <= M_PI; },
                "must be in (0, pi] rad");
   if (f.has("ball_aware")) fel->ball_aware = f.at("ball_aware").boolean();
+  if (f.has("learn_torso")) fel->learn_torso = f.at("learn_torso").boolean();
   read_checked(f, "impact_window", &fel->impact_window, [](double v) { return v > 0 && v <= 2; },
                "must be in (0, 2] s");
 }

@@ -224,6 +224,12 @@ struct FelDef {
   /// tables it came back as a yaw torque against the next turn, and the
   /// dribble (which turns all the time) circled instead of scoring.
   double max_heading_error = 0.2;
+  /// Learn the virtual torso's torque (the pelvis held through the hips). The
+  /// footstep walk keeps it off: there the torso's feedback is balance at work
+  /// (the torso-roll hip strategy, a heading turned at every planned step), and
+  /// played back at the next step's phase it spun the stance sole and cost the
+  /// low-gain dribble most of its starts (experiments.md, 2026-12-25).
+  bool learn_torso = true;
   /// Ball-aware learning (FEL that knows the ball's proximity,
   /// mass and contact force). Steps whose swing plays the ball
   /// (WalkCommand::ball_step: a tap or a kick, chosen because the ball is near)
