@@ -316,3 +316,28 @@ TEST_CASE("walk controller: the heading reference turns toward the command at th
   for (int i = 0; i < 1000; ++i) walk.compute(s, command, memory, tau.data());  // 0.5 s
   CHECK(walk.status(memory).heading_reference == Approx(0.5 * walk.def().steering.heading_rate));
 }
+
+TEST_CASE("walk controller: a swing gain boost multiplies the swing hip's and knee's gains after the balance set them") {
+  // On the footstep walk the strategy sets the swing's gains itself (place_swing),
+  // so a boost applied any earlier would be lost.
+  const CharacterModel feet = human_feet_character();
+  const WalkControllerDef def = parse_walk_controller(capture_point_walk_controller_json(), "walk.json", feet);
+  const WalkController walk(feet, def, kDt);
+  const CharacterState s = StateBuilder(feet).velocity({0.4, 0.0, 0.0}).foot_force(Side::kLeft, 880.0).build();
+  std::vector<Vector3d> tau(feet.joints.size());
+  WalkMemory plain = walk.initial_memory(), boosted = walk.initial_memory();
+  WalkCommand command;
+  walk.compute(s, command, plain, tau.data());
+  command.swing_gain_boost = 2.0;
+  walk.compute(s, command, boosted, tau.data());
+  const Side swing = walk.status(plain).swing;
+  const LegJoints& legs = walk.legs();
+  for (int j = 0; j < static_cast<int>(feet.joints.size()); ++j) {
+    const bool boosts = j == legs.hip_of(swing) || j == legs.knee_of(swing);
+    const double factor = boosts ? 2.0 : 1.0;
+    INFO("joint " << feet.joints[j].name);
+    CHECK(boosted.pose.gain_scale[j].kp == Approx(factor * plain.pose.gain_scale[j].kp));
+    CHECK(boosted.pose.gain_scale[j].kd == Approx(factor * plain.pose.gain_scale[j].kd));
+  }
+  CHECK(plain.pose.gain_scale[legs.hip_of(swing)].kp == Approx(def.capture_point.swing_hip_gain_scale.kp));
+}

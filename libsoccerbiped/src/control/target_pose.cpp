@@ -87,4 +87,11 @@ void TargetPose::apply_skill(const SwingAdjust& a, Side swing, PoseTargets* pose
   if (a.knee_gain_scale) pose->gain_scale[legs_.knee_of(swing)] = *a.knee_gain_scale;
 }
 
+void TargetPose::boost_swing_gains(double boost, Side swing, PoseTargets* pose) const {
+  for (const int j : {legs_.hip_of(swing), legs_.knee_of(swing)}) {
+    pose->gain_scale[j].kp *= boost;
+    pose->gain_scale[j].kd *= boost;
+  }
+}
+
 }  // namespace soccerbiped

@@ -61,6 +61,7 @@ void WalkController::compute(const CharacterState& state, const WalkCommand& com
   targets_.evaluate(memory.gait.state, *balance_, in, &memory.pose);
   if (command.swing) targets_.apply_skill(*command.swing, in.swing, &memory.pose);
   balance_->place_swing(in, memory.balance, &memory.pose);
+  if (command.swing_gain_boost != 1.0) targets_.boost_swing_gains(command.swing_gain_boost, in.swing, &memory.pose);
 
   const FelTick fel =
       fel_.begin_tick(state, command, memory.gait.state, in.stance, in.phase, heading, frames.q_WC, dt_, memory.fel);

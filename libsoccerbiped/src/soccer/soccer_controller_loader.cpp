@@ -115,7 +115,9 @@ const Fields<FootstepDribbleDef>& footstep_dribble_fields() {
       {"round_distance", &F::round_distance, C::kNonNegative}, {"round_back", &F::round_back, C::kNonNegative},
       {"round_side_length", &F::round_side_length, C::kNonNegative}, {"round_width_range", &F::round_width_range},
       {"round_behind", &F::round_behind, C::kNonNegative},
-      {"shot_distance", &F::shot_distance, C::kNonNegative}, {"shot_extra", &F::shot_extra, C::kNonNegative}};
+      {"shot_distance", &F::shot_distance, C::kNonNegative}, {"shot_extra", &F::shot_extra, C::kNonNegative},
+      {"touch_boost_scale", &F::touch_boost_scale, C::kPositive},
+      {"touch_boost_time", &F::touch_boost_time, C::kNonNegative}};
   return f;
 }
 

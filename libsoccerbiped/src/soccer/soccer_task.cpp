@@ -290,7 +290,10 @@ void SoccerTask::observe_contact(const CharacterState& s, const BallState& ball,
     leg_touching_[i] = now;
     touching = touching || now;
   }
-  if (touching && !touching_) boost_until_ = s.time + def_.dribble.boost_time;
+  if (touching && !touching_) {
+    boost_until_ = s.time + def_.dribble.boost_time;
+    touch_boost_until_ = s.time + def_.footstep_dribble.touch_boost_time;
+  }
   touching_ = touching;
   if (!kick_.active() || kicks_.empty()) return;
   KickRecord& k = kicks_.back();
@@ -356,6 +359,7 @@ WalkCommand SoccerTask::command(const CharacterState& s, const BallState& ball, 
         c.footstep_W = dribble_step_->footstep;
         c.swing_touch = dribble_step_->touch;
         c.ball_step = dribble_step_->touch.has_value();
+        if (s.time < touch_boost_until_) c.swing_gain_boost = def_.footstep_dribble.touch_boost_scale;
         break;
       }
       [[fallthrough]];

@@ -28,6 +28,9 @@ class TargetPose {
   /// A skill's changes to the swing hip (roll and pitch about the heading
   /// frame's axes) and knee (added, capped), and the swing servos' gain scales.
   void apply_skill(const SwingAdjust& adjust, Side swing, PoseTargets* pose) const;
+  /// Multiplies the swing hip's and knee's gain scales (kp and kd) by `boost`:
+  /// called after the balance strategy placed the swing, so it scales its gains too.
+  void boost_swing_gains(double boost, Side swing, PoseTargets* pose) const;
 
  private:
   std::vector<GaitStateDef> states_;

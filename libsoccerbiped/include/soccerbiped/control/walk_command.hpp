@@ -77,6 +77,10 @@ struct WalkCommand {
   std::optional<SwingTouch> swing_touch;
   /// Skill changes to the current swing (empty: plain walking).
   std::optional<SwingAdjust> swing;
+  /// Multiplies the swing hip's and knee's gains [1] on top of whatever the
+  /// balance strategy set them to (the seed's short boost after a touch: a
+  /// low-gain swing the ball pushed back still lands where it was sent).
+  double swing_gain_boost = 1.0;
   /// This step's swing plays the ball (a tap or a kick): with ball-aware
   /// learning (FelDef::ball_aware) it learns in tables of their own.
   bool ball_step = false;

@@ -198,6 +198,10 @@ struct FootstepDribbleDef {
   Eigen::Vector2d round_width_range{0.12, 0.3};
   /// Within shot_distance of the aim point a touch sends the ball past it by shot_extra [m].
   double shot_distance = 3.0, shot_extra = 1.5;
+  /// For touch_boost_time after the foot meets the ball [s], the swing hip's
+  /// and knee's gains are multiplied by touch_boost_scale (the seed's boost,
+  /// for low gains: a soft swing the ball pushed back lands short; 1: none).
+  double touch_boost_scale = 1.0, touch_boost_time = 0.0;
 };
 
 /// Which leg kicks: a fixed one, or the one about to swing with the ball in its lane.

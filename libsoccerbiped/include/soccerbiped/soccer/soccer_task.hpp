@@ -125,6 +125,7 @@ class SoccerTask {
   int recover_steps_left_ = 0;
   bool tap_this_step_ = false;
   double boost_until_ = -1.0;
+  double touch_boost_until_ = -1.0;  // the footstep dribble's swing gain boost after a contact [s]
   bool touching_ = false;
   std::array<bool, 2> leg_touching_{false, false};  ///< by side, the tick before
   std::array<double, 2> leg_last_contact_{-1.0, -1.0};  ///< by side, the last tick touching the ball [s]
