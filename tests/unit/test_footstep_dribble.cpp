@@ -8,9 +8,12 @@
 
 #include <catch2/catch.hpp>
 
+#include "soccerbiped/model/character_loader.hpp"
 #include "soccerbiped/model/heading.hpp"
 #include "soccerbiped/soccer/footstep_dribble.hpp"
 #include "soccerbiped/soccer/soccer_controller_loader.hpp"
+#include "soccerbiped/soccer/soccer_task.hpp"
+#include "state_builder.hpp"
 
 using namespace soccerbiped;
 
@@ -460,4 +463,38 @@ TEST_CASE("footstep dribble: the skill file names every field, and bad values ar
   CHECK_THROWS_WITH(
       parse_soccer_controller(R"({"schema": "soccerbiped.soccer/1", "footstep_dribble": {"turn_resume": -0.1}})", "mine.json"),
       Catch::Contains("/footstep_dribble/turn_resume"));
+}
+
+TEST_CASE("footstep dribble: after a foot meets the ball the swing's gains are boosted for touch_boost_time") {
+  const CharacterModel& feet = human_feet_character();
+  const auto boosts = [&](double scale, double time) {
+    SoccerControllerDef def = load_soccer_controller_file(SOCCERBIPED_SOURCE_DATA_DIR "/controllers/dribble_footstep.json");
+    def.footstep_dribble.touch_boost_scale = scale;
+    def.footstep_dribble.touch_boost_time = time;
+    SoccerTask task(feet, def, SoccerSkill::kDribble, BallParams{}, Eigen::Vector2d(20.0, 0.0));
+    BallState ball;
+    ball.p_WBl = Eigen::Vector3d(0.6, -0.1, 0.11);
+    GaitStatus walk;
+    int right_foot = -1;
+    for (int b = 0; b < static_cast<int>(feet.bodies.size()) && right_foot < 0; ++b)
+      if (feet.bodies[b].foot == FootSide::kRight) right_foot = b;
+    REQUIRE(right_foot >= 0);
+    // The walk's entry steps go by, then a planned step swings the right foot.
+    std::vector<double> boost_at;
+    for (int step = 0; step <= def.footstep_dribble.entry_steps; ++step) {
+      walk.steps_taken = step;
+      task.update(soccerbiped::testing::StateBuilder(feet).time(0.5 * step).build(), ball, walk);
+    }
+    // The right foot meets the ball at 1.2 s, for 0.05 s.
+    for (const double t : {1.1, 1.2, 1.25, 1.3, 1.6, 1.68, 1.75}) {
+      CharacterState s = soccerbiped::testing::StateBuilder(feet).time(t).build();
+      s.bodies[right_foot].contact.touches_ball = t >= 1.2 && t < 1.3;
+      boost_at.push_back(task.update(s, ball, walk).swing_gain_boost);
+    }
+    return boost_at;
+  };
+  CHECK(boosts(2.0, 0.5) == std::vector<double>{1.0, 2.0, 2.0, 2.0, 2.0, 2.0, 1.0});
+  // The shipped file has it off.
+  const FootstepDribbleDef def = shipped();
+  CHECK(boosts(def.touch_boost_scale, def.touch_boost_time) == std::vector<double>(7, 1.0));
 }
