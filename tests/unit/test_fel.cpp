@@ -270,7 +270,7 @@ TEST_CASE("ball-aware FEL adds tables for ball steps and impacts") {
   CHECK(WalkController(default_character(), def, 1.0 / 2000.0).initial_memory().fel.learner.channels() == 2 * states * per_state + per_state);
 }
 
-TEST_CASE("FEL learns the virtual torso's torque only with learn_torso; the footstep walk's file keeps it off") {
+TEST_CASE("FEL learns the virtual torso's torque only with learn_torso, and the footstep walk's file keeps it off") {
   const CharacterModel& model = default_character();
   const LegJoints legs = find_leg_joints(model, "test");
   const int torso = static_cast<int>(model.joints.size());  // the virtual torso's channel index
