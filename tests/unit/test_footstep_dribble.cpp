@@ -386,6 +386,63 @@ TEST_CASE("footstep dribble: a close ball is touched softer rather than stepped 
                                                       def.stride_share));
 }
 
+namespace {
+// Met in a dribble (ODE): walking slowly along +x, the left foot standing at
+// the origin after a 0.21 m step 0.15 m wide; the ball 0.43 m ahead, 0.17 m
+// to the right, its way turned 0.12 rad left. The right foot's touch lands
+// 0.20 m out, half a centimetre wider than the step may change.
+DribbleSituation just_too_wide() {
+  DribbleSituation s;
+  s.p_WStance = Eigen::Vector2d(0.0, 0.0);
+  s.p_WSwing = Eigen::Vector2d(-0.21, -0.152);
+  s.swing = Side::kRight;
+  s.stance_yaw = 0.0;
+  s.step_time = 0.45;
+  s.p_WBall = Eigen::Vector2d(0.43, -0.17);
+  s.p_WAim = s.p_WBall + 20.0 * Eigen::Vector2d(std::cos(0.12), std::sin(0.12));
+  s.lining_up = true;
+  return s;
+}
+// How far out to the swing's side a landing is, in the stance frame [m].
+double outward_of(const DribbleSituation& s, const DribbleStep& step) {
+  return (s.swing == Side::kLeft ? 1.0 : -1.0) * (step.footstep.p_W - s.p_WStance).y();
+}
+}  // namespace
+
+TEST_CASE("footstep dribble: a touch that lands just beyond the bounds is played, landing within them, with touch_fit") {
+  FootstepDribbleDef def = shipped();
+  const DribbleSituation s = just_too_wide();
+  const double widest = 0.152 + def.max_width_change;
+  def.touch_fit = 0.0;
+  const DribbleStep refused = FootstepDribble(def, BallParams{}).plan(s);
+  CHECK(refused.kind != DribbleStep::Kind::kTouch);
+  def.touch_fit = 0.03;
+  const DribbleStep step = FootstepDribble(def, BallParams{}).plan(s);
+  REQUIRE(step.kind == DribbleStep::Kind::kTouch);
+  REQUIRE(step.touch);
+  // The toe still passes the ball's back; the foot lands at the bounds' edge.
+  const Eigen::Vector2d aim_dir = (s.p_WAim - s.p_WBall).normalized();
+  CHECK((step.touch->p_W.head<2>() - (s.p_WBall - def.contact_offset * aim_dir)).norm() < 1e-9);
+  CHECK(outward_of(s, step) <= widest + 1e-9);
+  CHECK(outward_of(s, step) >= widest - 0.03);
+}
+
+TEST_CASE("footstep dribble: when no landing within the bounds clears the ball, the roomiest one within them is taken") {
+  FootstepDribbleDef def = shipped();
+  def.touch_fit = 0.0;  // the touch refused: it lines up, the ball in its own lane
+  const DribbleSituation s = just_too_wide();
+  const double widest = std::min(def.width_range.y(), 0.152 + def.max_width_change);
+  def.fallback_within_bounds = false;
+  const DribbleStep wide = FootstepDribble(def, BallParams{}).plan(s);
+  REQUIRE(wide.kind == DribbleStep::Kind::kLineUp);
+  CHECK(outward_of(s, wide) > widest + 0.1);
+  def.fallback_within_bounds = true;
+  const DribbleStep kept = FootstepDribble(def, BallParams{}).plan(s);
+  REQUIRE(kept.kind == DribbleStep::Kind::kLineUp);
+  CHECK(outward_of(s, kept) <= widest + 1e-9);
+  CHECK(outward_of(s, kept) >= def.width_range.x() - 1e-9);
+}
+
 TEST_CASE("footstep dribble: standing astride a ball at its toes, the ball foot steps back into its lane") {
   FootstepDribbleDef def = shipped();
   def.line_keep = 1.3;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "soccerbiped/model/heading.hpp"
@@ -71,16 +72,6 @@ bool FootstepDribble::standing(const Bounds& b) const {
   return std::abs(b.last_length) <= def_.spot_length + kLandingTolerance;
 }
 
-bool FootstepDribble::inside(const Eigen::Vector2d& p_W, const DribbleSituation& s, double turn,
-                             const Bounds& b) const {
-  const double frame = s.stance_yaw + 0.5 * turn;
-  const Eigen::Vector2d rel = p_W - s.p_WStance;
-  const double forward = rel.dot(unit(frame));
-  const double outward = side_sign(s.swing) * rel.dot(left_of(frame));
-  return forward >= b.forward.x() && forward <= b.forward.y() && outward >= b.outward.x() &&
-         outward <= b.outward.y();
-}
-
 Eigen::Vector2d FootstepDribble::within(const Eigen::Vector2d& p_WWanted, const DribbleSituation& s, double turn,
                                         const Bounds& b) const {
   const double frame = s.stance_yaw + 0.5 * turn;
@@ -97,14 +88,31 @@ Eigen::Vector2d FootstepDribble::landing_at(const DribbleSituation& s, double tu
   return s.p_WStance + forward * unit(frame) + side_sign(s.swing) * outward * left_of(frame);
 }
 
+double FootstepDribble::beyond_bounds(const Eigen::Vector2d& p_W, const DribbleSituation& s, double turn,
+                                      const Bounds& b) const {
+  const double frame = s.stance_yaw + 0.5 * turn;
+  const Eigen::Vector2d rel = p_W - s.p_WStance;
+  const double forward = rel.dot(unit(frame));
+  const double outward = side_sign(s.swing) * rel.dot(left_of(frame));
+  const double along = std::max({0.0, b.forward.x() - forward, forward - b.forward.y()});
+  const double across = std::max({0.0, b.outward.x() - outward, outward - b.outward.y()});
+  return std::max(along, across);
+}
+
 bool FootstepDribble::path_hits(const Eigen::Vector2d& p_WLanding, double yaw, const Eigen::Vector2d& p_WBall,
                                 const DribbleSituation& s) const {
+  return path_margin(p_WLanding, yaw, p_WBall, s) <= 0.0;
+}
+
+double FootstepDribble::path_margin(const Eigen::Vector2d& p_WLanding, double yaw, const Eigen::Vector2d& p_WBall,
+                                    const DribbleSituation& s) const {
   // The swing ankle runs about straight from where it starts.
   constexpr int kSamples = 10;
+  double margin = std::numeric_limits<double>::infinity();
   for (int i = 1; i <= kSamples; ++i)
-    if (sole_hits(s.p_WSwing + (p_WLanding - s.p_WSwing) * (static_cast<double>(i) / kSamples), yaw, p_WBall))
-      return true;
-  return false;
+    margin = std::min(margin, sole_margin(s.p_WSwing + (p_WLanding - s.p_WSwing) * (static_cast<double>(i) / kSamples),
+                                          yaw, p_WBall));
+  return margin;
 }
 
 Eigen::Vector2d FootstepDribble::walkable(const Eigen::Vector2d& p_WCleared, double yaw, const Eigen::Vector2d& p_WBall,
@@ -116,25 +124,39 @@ Eigen::Vector2d FootstepDribble::walkable(const Eigen::Vector2d& p_WCleared, dou
   if (!path_hits(p_WIn, yaw, p_WBall, s)) return p_WIn;
   constexpr int kGrid = 8;
   std::optional<Eigen::Vector2d> best;
+  Eigen::Vector2d roomiest = p_WIn;  // the most clearance, should none be clear
+  double most = path_margin(p_WIn, yaw, p_WBall, s);
   for (int i = 0; i <= kGrid; ++i) {
     for (int j = 0; j <= kGrid; ++j) {
       const double forward = b.forward.x() + (b.forward.y() - b.forward.x()) * i / kGrid;
       const double outward = b.outward.x() + (b.outward.y() - b.outward.x()) * j / kGrid;
       const Eigen::Vector2d p = landing_at(s, turn, forward, outward);
-      if (path_hits(p, yaw, p_WBall, s)) continue;
+      const double margin = path_margin(p, yaw, p_WBall, s);
+      if (margin > most) {
+        most = margin;
+        roomiest = p;
+      }
+      if (margin <= 0.0) continue;
       if (!best || (p - p_WIn).squaredNorm() < (*best - p_WIn).squaredNorm()) best = p;
     }
   }
-  return best ? *best : p_WCleared;
+  if (best) return *best;
+  // Within the bounds the sole may pass nearer than foot_clearance, not over the ball.
+  return def_.fallback_within_bounds && most > -def_.foot_clearance ? roomiest : p_WCleared;
 }
 
 bool FootstepDribble::sole_hits(const Eigen::Vector2d& p_WAnkle, double yaw, const Eigen::Vector2d& p_WBall) const {
+  return sole_margin(p_WAnkle, yaw, p_WBall) <= 0.0;
+}
+
+double FootstepDribble::sole_margin(const Eigen::Vector2d& p_WAnkle, double yaw, const Eigen::Vector2d& p_WBall) const {
   const Eigen::Vector2d rel = p_WBall - p_WAnkle;
   const double along = rel.dot(unit(yaw));
   const double across = std::abs(rel.dot(left_of(yaw)));
   const double reach = ball_.radius + def_.foot_clearance;
-  return across <= def_.foot_half_width + reach && along >= -def_.foot_heel - reach &&
-         along <= def_.foot_toe + reach;
+  // Outside the grown sole by the most of the three ways out.
+  return std::max({across - (def_.foot_half_width + reach), -def_.foot_heel - reach - along,
+                   along - (def_.foot_toe + reach)});
 }
 
 Eigen::Vector2d FootstepDribble::clear_of_ball(const Eigen::Vector2d& p_WLanding, double yaw,
@@ -310,9 +332,10 @@ bool FootstepDribble::try_touch(const DribbleSituation& s, const Eigen::Vector2d
     const double v_toe = v_wanted + (v_least - v_wanted) * i / kSofter;
     const double behind = def_.landing_offset - def_.landing_follow * v_toe;
     const Eigen::Vector2d p_WLanding = p_WBallAtTouch - behind * unit(direction);
-    if (inside(p_WLanding, s, turn, b)) {
+    const double outside = beyond_bounds(p_WLanding, s, turn, b);
+    if (outside <= def_.touch_fit) {
       touch(p_WBallAtTouch, direction, v_toe, out);
-      out->footstep.p_W = p_WLanding;
+      out->footstep.p_W = outside > 0.0 ? within(p_WLanding, s, turn, b) : p_WLanding;
       out->footstep.yaw = s.stance_yaw + turn;
       return true;
     }

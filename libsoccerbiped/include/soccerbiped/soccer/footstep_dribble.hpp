@@ -84,11 +84,17 @@ class FootstepDribble {
                          const Bounds& b) const;
   /// The landing `forward` ahead and `outward` to the swing side, in the frame of the stance yaw plus half of `turn` [m].
   Eigen::Vector2d landing_at(const DribbleSituation& s, double turn, double forward, double outward) const;
-  bool inside(const Eigen::Vector2d& p_W, const DribbleSituation& s, double turn, const Bounds& b) const;
   /// A turn toward `heading` [rad], at most max_turn.
   double turn_toward(double heading, const DribbleSituation& s) const;
   /// Whether the sole with its ankle at `p_WAnkle`, turned `yaw`, comes within foot_clearance of the ball.
   bool sole_hits(const Eigen::Vector2d& p_WAnkle, double yaw, const Eigen::Vector2d& p_WBall) const;
+  /// How far the ball lies outside the sole grown by foot_clearance and its
+  /// radius [m] (negative: it would be hit), at the landing and on the way.
+  double sole_margin(const Eigen::Vector2d& p_WAnkle, double yaw, const Eigen::Vector2d& p_WBall) const;
+  double path_margin(const Eigen::Vector2d& p_WLanding, double yaw, const Eigen::Vector2d& p_WBall,
+                     const DribbleSituation& s) const;
+  /// How far `p_W` lies beyond the bounds `b`, along or across, whichever is more [m] (0 inside).
+  double beyond_bounds(const Eigen::Vector2d& p_W, const DribbleSituation& s, double turn, const Bounds& b) const;
   /// The landing moved back along the foot (or, when the step cannot be that
   /// short, aside) until the sole keeps clear of the ball.
   Eigen::Vector2d clear_of_ball(const Eigen::Vector2d& p_WLanding, double yaw, const Eigen::Vector2d& p_WBall,
@@ -97,7 +103,9 @@ class FootstepDribble {
   bool path_hits(const Eigen::Vector2d& p_WLanding, double yaw, const Eigen::Vector2d& p_WBall,
                  const DribbleSituation& s) const;
   /// The landing within `b` nearest to `p_WCleared` (clear_of_ball's) whose
-  /// sole keeps clear of the ball; `p_WCleared` itself when there is none.
+  /// sole keeps clear of the ball; when there is none, the one within the
+  /// bounds with the most room if its sole stays off the ball
+  /// (fallback_within_bounds), else `p_WCleared`.
   Eigen::Vector2d walkable(const Eigen::Vector2d& p_WCleared, double yaw, const Eigen::Vector2d& p_WBall,
                            const DribbleSituation& s, double turn, const Bounds& b) const;
   /// Stepping round to a point: the bounds, and the landing toward `p_WGoal`

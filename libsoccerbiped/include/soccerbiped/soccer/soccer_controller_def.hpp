@@ -170,6 +170,16 @@ struct FootstepDribbleDef {
   /// close ball is touched rather than stepped round. (Walking, softening
   /// made reaches for a ball that had got ahead, and the toe missed it.)
   bool soften_to_fit = false;
+  /// A touch whose landing lies at most touch_fit [m] beyond the step's
+  /// bounds (along or across) still plays the ball, landing at the nearest
+  /// point within them: refused by a centimetre, the step lined up instead
+  /// and had to clear a ball in its own lane by a wide step (0: refused).
+  double touch_fit = 0.0;
+  /// When no landing within the bounds keeps the sole clear of the ball, the
+  /// one within them with the most room, if its sole keeps off the ball
+  /// itself (true); else, or with false, the clear landing outside the
+  /// bounds (steps up to 0.5 m wide, which the walk does not land).
+  bool fallback_within_bounds = false;
   /// Otherwise it walks straight to behind_distance behind the ball on its
   /// line — first to side_pass aside of that, on its side, while it is less
   /// than behind_distance − side_pass_switch behind the ball — arriving
