@@ -448,8 +448,10 @@ TEST_CASE("footstep dribble: standing astride a ball at its toes, the ball foot 
   def.line_keep = 1.3;
   // Standing, the feet 0.41 m apart: the left (stance) at y = 0.25, the right
   // at y = -0.16; the ball between them, 0.22 m ahead, its way along +x. No
-  // touch reaches it within the walking widths, and a step in its lane
+  // touch reaches it within walking widths of at most 0.3 m (a narrower
+  // width_range lets the swing reach the ball's lane), and a step in its lane
   // within the walking lengths would put the sole on it.
+  def.width_range = Eigen::Vector2d(0.12, 0.3);
   DribbleSituation s;
   s.p_WStance = Eigen::Vector2d(0.0, 0.25);
   s.p_WSwing = Eigen::Vector2d(0.0, -0.16);
