@@ -121,11 +121,11 @@ Eigen::Vector2d FootstepDribble::walkable(const Eigen::Vector2d& p_WCleared, dou
   // step the walk does not land is a fall: take the clear landing within
   // the bounds nearest to it, and only when there is none the one outside.
   const Eigen::Vector2d p_WIn = within(p_WCleared, s, turn, b);
-  if (!path_hits(p_WIn, yaw, p_WBall, s)) return p_WIn;
+  double most = path_margin(p_WIn, yaw, p_WBall, s);
+  if (most > 0.0) return p_WIn;
   constexpr int kGrid = 8;
   std::optional<Eigen::Vector2d> best;
   Eigen::Vector2d roomiest = p_WIn;  // the most clearance, should none be clear
-  double most = path_margin(p_WIn, yaw, p_WBall, s);
   for (int i = 0; i <= kGrid; ++i) {
     for (int j = 0; j <= kGrid; ++j) {
       const double forward = b.forward.x() + (b.forward.y() - b.forward.x()) * i / kGrid;
@@ -143,10 +143,6 @@ Eigen::Vector2d FootstepDribble::walkable(const Eigen::Vector2d& p_WCleared, dou
   if (best) return *best;
   // Within the bounds the sole may pass nearer than foot_clearance, not over the ball.
   return def_.fallback_within_bounds && most > -def_.foot_clearance ? roomiest : p_WCleared;
-}
-
-bool FootstepDribble::sole_hits(const Eigen::Vector2d& p_WAnkle, double yaw, const Eigen::Vector2d& p_WBall) const {
-  return sole_margin(p_WAnkle, yaw, p_WBall) <= 0.0;
 }
 
 double FootstepDribble::sole_margin(const Eigen::Vector2d& p_WAnkle, double yaw, const Eigen::Vector2d& p_WBall) const {

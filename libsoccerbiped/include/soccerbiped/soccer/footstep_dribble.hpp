@@ -86,11 +86,11 @@ class FootstepDribble {
   Eigen::Vector2d landing_at(const DribbleSituation& s, double turn, double forward, double outward) const;
   /// A turn toward `heading` [rad], at most max_turn.
   double turn_toward(double heading, const DribbleSituation& s) const;
-  /// Whether the sole with its ankle at `p_WAnkle`, turned `yaw`, comes within foot_clearance of the ball.
-  bool sole_hits(const Eigen::Vector2d& p_WAnkle, double yaw, const Eigen::Vector2d& p_WBall) const;
-  /// How far the ball lies outside the sole grown by foot_clearance and its
-  /// radius [m] (negative: it would be hit), at the landing and on the way.
+  /// How far the ball lies outside the sole with its ankle at `p_WAnkle`,
+  /// turned `yaw`, grown by foot_clearance and the ball's radius [m]
+  /// (0 or less: the sole comes within foot_clearance of the ball).
   double sole_margin(const Eigen::Vector2d& p_WAnkle, double yaw, const Eigen::Vector2d& p_WBall) const;
+  /// The least sole_margin on the swing's way to `p_WLanding` and there [m].
   double path_margin(const Eigen::Vector2d& p_WLanding, double yaw, const Eigen::Vector2d& p_WBall,
                      const DribbleSituation& s) const;
   /// How far `p_W` lies beyond the bounds `b`, along or across, whichever is more [m] (0 inside).
