@@ -366,6 +366,26 @@ TEST_CASE("footstep dribble: lining up off the ball's line, the walker turns tow
   CHECK(facing.footstep.yaw == Approx(0.0).margin(1e-9));
 }
 
+TEST_CASE("footstep dribble: lining up while it still turns, the walker shortens its step") {
+  FootstepDribbleDef def = shipped();
+  // On the ball's line 1.5 m behind it, facing 0.3 rad off its way: a
+  // full step would carry the walker on past the line before it turned.
+  DribbleSituation s = walking({1.3, -0.4});
+  s.p_WAim = s.p_WBall + 20.0 * Eigen::Vector2d(std::cos(-0.3), std::sin(-0.3));
+  def.line_turn_slow = 0.0;
+  const DribbleStep full = FootstepDribble(def, BallParams{}).plan(s);
+  def.line_turn_slow = 0.15;
+  const DribbleStep slowed = FootstepDribble(def, BallParams{}).plan(s);
+  REQUIRE(full.kind == DribbleStep::Kind::kLineUp);
+  REQUIRE(slowed.kind == DribbleStep::Kind::kLineUp);
+  const double full_forward = in_stance_frame(s, full.footstep.p_W).x();
+  const double slowed_forward = in_stance_frame(s, slowed.footstep.p_W).x();
+  CHECK(slowed_forward < full_forward - 0.05);
+  // It turns as much, and slows no faster than the walk lands.
+  CHECK(slowed.footstep.yaw == Approx(full.footstep.yaw).margin(1e-9));
+  CHECK(slowed_forward >= 0.35 - def.max_length_change - 0.01);
+}
+
 TEST_CASE("footstep dribble: a close ball is touched softer rather than stepped round") {
   FootstepDribbleDef def = shipped();
   // Standing (the feet level), the ball 0.4 m ahead in the left foot's lane:

@@ -208,7 +208,8 @@ void FootstepDribble::line_up(const DribbleSituation& s, double aim, double behi
   // foot swings now, even when the other does.
   const Eigen::Vector2d p_WBallNext =
       predict_rolling_ball(s.p_WBall, s.v_WBall, ball_, (1.0 + def_.touch_share) * s.step_time);
-  const double turn = turn_toward(aim + lane_steer(s, p_WBallNext, aim), s);
+  const double heading = aim + lane_steer(s, p_WBallNext, aim);
+  const double turn = turn_toward(heading, s);
   const double frame = s.stance_yaw + 0.5 * turn;
   const Eigen::Vector2d rel = p_WBallNext - behind * unit(aim) - s.p_WStance;
   const double to_touch = rel.dot(unit(frame));
@@ -218,6 +219,11 @@ void FootstepDribble::line_up(const DribbleSituation& s, double aim, double behi
   int k = ball_foot_swings ? 3 : 2;
   while (to_touch / k > def_.step_length_range.y()) k += 2;
   const double lateral = ball_foot_swings ? ball_lane : ball_lane + sign * def_.step_width;
+  // Still turning, it slows: walking, it turns no tighter than ~2 m, and a
+  // near ball off to the side would be passed before it faced the line.
+  const double to_turn = std::abs(wrap_angle(heading - s.stance_yaw));
+  const double slow =
+      def_.line_turn_slow > 0.0 && to_turn > def_.line_turn_slow ? def_.line_turn_slow / to_turn : 1.0;
   Bounds b = bounds(s, def_.step_length_range.y());
   // Standing with the ball at its toes, it steps back and to the ball's lane
   // as from standing it may: within its own bounds, it would step on the spot.
@@ -227,7 +233,7 @@ void FootstepDribble::line_up(const DribbleSituation& s, double aim, double behi
   }
   out->kind = DribbleStep::Kind::kLineUp;
   out->footstep.yaw = s.stance_yaw + turn;
-  const Eigen::Vector2d wanted = s.p_WStance + (to_touch / k) * unit(frame) + lateral * left_of(frame);
+  const Eigen::Vector2d wanted = s.p_WStance + slow * (to_touch / k) * unit(frame) + lateral * left_of(frame);
   const Eigen::Vector2d p_WCleared = clear_of_ball(within(wanted, s, turn, b), out->footstep.yaw, p_WBallNext, s, b);
   out->footstep.p_W = walkable(p_WCleared, out->footstep.yaw, p_WBallNext, s, turn, b);
 }

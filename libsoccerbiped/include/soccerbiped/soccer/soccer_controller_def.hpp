@@ -160,6 +160,11 @@ struct FootstepDribbleDef {
   /// max_line_steer [m], [rad] (0: it faces the aim and only its widths
   /// move it across, ~2 cm a step).
   double line_steer = 0.0, max_line_steer = 0.4;
+  /// Lining up while the heading still to turn exceeds line_turn_slow [rad],
+  /// the step along the line shrinks by line_turn_slow / that turn: a ball
+  /// near and off to the side is not passed before the walker faces its
+  /// line (0: full steps while it turns).
+  double line_turn_slow = 0.0;
   /// Lining up from standing, a foot may step back up to line_back [m] and
   /// change the width within round_width_range: with the ball at its toes it
   /// makes room to touch it (0: it keeps the walking bounds and may step on
