@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The test command: installs dependencies, builds (Release), runs every ctest
-# test, then rebuilds the unit and contract suites and the loader fuzz
+# test but those labelled slow (`ctest -L slow` runs them), then rebuilds the unit and contract suites and the loader fuzz
 # harness with AddressSanitizer and UndefinedBehaviorSanitizer and runs them
 # too.
 set -euo pipefail
@@ -10,7 +10,7 @@ bash "$root/cmake/setup-debian.sh"
 
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$root/build" -j2
-ctest --test-dir "$root/build" --output-on-failure -j2
+ctest --test-dir "$root/build" --output-on-failure -j2 -LE slow
 
 cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DSOCCERBIPED_SANITIZE=address,undefined \

@@ -248,7 +248,15 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
   add_executable(soccerbiped_eval_tests eval/test_eval.cpp)
   target_link_libraries(soccerbiped_eval_tests PRIVATE soccerbiped_test_main soccerbiped_eval
     soccerbiped_builtin_backends)
+  target_compile_definitions(soccerbiped_eval_tests PRIVATE
+    SOCCERBIPED_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/libsoccerbiped/data")
   catch_discover_tests(soccerbiped_eval_tests EXTRA_ARGS --warn NoTests TEST_PREFIX "eval: " PROPERTIES LABELS eval)
+  # The footstep dribble's issue bars on fixed subsets of the eval families
+  # (80 dribbles, ~4 min on 2 cores): label slow, left out of the CI run.
+  add_test(NAME "eval: the footstep dribble's bars on the first 20 dribble and moving-ball starts"
+    COMMAND soccerbiped_eval_tests "[slow]")
+  set_tests_properties("eval: the footstep dribble's bars on the first 20 dribble and moving-ball starts"
+    PROPERTIES LABELS "eval;slow")
   foreach(_check determinism shards)
     add_test(NAME "eval: ${_check} of walk-push runs" COMMAND ${CMAKE_COMMAND}
       -DPROGRAM=$<TARGET_FILE:soccerbiped-eval> -DRANGES=${CMAKE_CURRENT_SOURCE_DIR}/eval/short_ranges.json
