@@ -10,7 +10,8 @@
 ///            or softer where only a softer touch lands within the step's bounds
 ///   line-up: behind the ball on its line, the steps to the touch share the
 ///            way evenly, the ball foot in the ball's lane; the walker heads
-///            for that lane, keeps lining up near the edge of the line's cone
+///            for that lane (with shorter steps while it still turns), keeps
+///            lining up near the edge of the line's cone
 ///            (hysteresis), and from standing steps back to make room for a
 ///            ball at its toes
 ///   approach: straight to a point behind the ball (beside it first when
