@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The test command: installs dependencies, builds (Release), runs every ctest
-# test but those labelled slow (`ctest -L slow` runs them), then rebuilds the unit and contract suites and the loader fuzz
-# harness with AddressSanitizer and UndefinedBehaviorSanitizer and runs them
-# too.
+# test but those labelled slow (`ctest -L slow` runs them), then rebuilds the
+# unit and contract suites and the loader fuzz harness with AddressSanitizer
+# and UndefinedBehaviorSanitizer and runs them too.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 

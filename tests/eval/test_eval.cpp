@@ -2,7 +2,6 @@
 // records, the batch runner (with a stand-in family, no engine), the tables,
 // and one real push-bisect trial.
 
-#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -19,6 +18,7 @@
 #include "run_overrides.hpp"
 #include "soccerbiped/model/data_error.hpp"
 #include "soccerbiped_builtin_backends.hpp"
+#include "soccerbiped_programs/statistics.hpp"
 #include "summary.hpp"
 #include "trial_record.hpp"
 #include "trial_seed.hpp"
@@ -574,8 +574,7 @@ namespace {
 // The footstep dribble's issue bars on a fixed subset: the first `trials`
 // starts of seed 1 of `family`, on ODE and Bullet, with the shipped skill file.
 struct DribbleTally {
-  int scored_clean = 0;  // scored without a fall
-  int scored = 0;
+  int scored = 0;        // success: a goal, no fall
   int within_2m = 0;     // of the scored, the ball within 2 m of the COM from the first touch on
   std::vector<double> max_ball_com;
 };
@@ -596,7 +595,6 @@ std::map<std::string, DribbleTally> footstep_dribble_subset(const std::string& f
     DribbleTally& t = tally[r.backend];
     if (!r.success) continue;
     ++t.scored;
-    if (!r.fell) ++t.scored_clean;
     const double d = r.metrics.at("max_ball_com").value();
     t.max_ball_com.push_back(d);
     if (d <= 2.0) ++t.within_2m;
@@ -604,29 +602,27 @@ std::map<std::string, DribbleTally> footstep_dribble_subset(const std::string& f
   return tally;
 }
 
-double median_of(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 }  // namespace
 
 TEST_CASE("the footstep dribble scores 19 of the first 20 dribble starts with the ball kept within 2 m", "[engine][.slow]") {
   // Issue bars: >= 95% scored without a fall; in >= 90% of the scored the
   // ball within 2 m of the COM, the median largest distance <= 1.5 m.
-  for (const auto& [backend, t] : footstep_dribble_subset("dribble", 20)) {
-    INFO(backend << ": " << t.scored_clean << " of 20 scored without a fall");
-    CHECK(t.scored_clean >= 19);
+  const auto tally = footstep_dribble_subset("dribble", 20);
+  REQUIRE(tally.size() == 2);
+  for (const auto& [backend, t] : tally) {
+    INFO(backend << ": " << t.scored << " of 20 scored without a fall");
+    CHECK(t.scored >= 19);
     REQUIRE(t.scored > 0);
     CHECK(t.within_2m >= 0.9 * t.scored);
-    CHECK(median_of(t.max_ball_com) <= 1.5);
+    CHECK(median(t.max_ball_com) <= 1.5);
   }
 }
 
 TEST_CASE("the footstep dribble scores 18 of the first 20 moving-ball starts", "[engine][.slow]") {
   // Issue bar: >= 90% of rolling balls (0.5-2 m/s) scored.
-  for (const auto& [backend, t] : footstep_dribble_subset("moving-ball", 20)) {
+  const auto tally = footstep_dribble_subset("moving-ball", 20);
+  REQUIRE(tally.size() == 2);
+  for (const auto& [backend, t] : tally) {
     INFO(backend << ": " << t.scored << " of 20 scored");
     CHECK(t.scored >= 18);
   }
