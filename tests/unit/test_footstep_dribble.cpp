@@ -386,6 +386,29 @@ TEST_CASE("footstep dribble: lining up while it still turns, the walker shortens
   CHECK(slowed_forward >= 0.35 - def.max_length_change - 0.01);
 }
 
+TEST_CASE("footstep dribble: a ball just touched, sliding with backspin, is lined up nearer with slide_deceleration") {
+  FootstepDribbleDef def = shipped();
+  // The ball 1.6 m ahead in the left foot's lane, just touched: 1.2 m/s with
+  // backspin. Taken as rolling it is predicted 0.4 m farther than it goes.
+  DribbleSituation s = walking({1.6, 0.2});
+  s.v_WBall = Eigen::Vector2d(1.2, 0.0);
+  s.w_WBall = Eigen::Vector3d(0.0, -1.2 / BallParams{}.radius, 0.0);
+  def.slide_deceleration = 0.0;
+  const DribbleStep rolling = FootstepDribble(def, BallParams{}).plan(s);
+  def.slide_deceleration = 3.0;
+  const DribbleStep sliding = FootstepDribble(def, BallParams{}).plan(s);
+  REQUIRE(rolling.kind == DribbleStep::Kind::kLineUp);
+  REQUIRE(sliding.kind == DribbleStep::Kind::kLineUp);
+  const double rolling_forward = in_stance_frame(s, rolling.footstep.p_W).x();
+  const double sliding_forward = in_stance_frame(s, sliding.footstep.p_W).x();
+  CHECK(sliding_forward < rolling_forward - 0.05);
+  CHECK(sliding_forward >= 0.35 - def.max_length_change - 1e-9);
+  // A ball that rolls without slip is predicted the same either way.
+  s.w_WBall = rolling_angular_velocity(Eigen::Vector3d(1.2, 0.0, 0.0), BallParams{}.radius);
+  const DribbleStep rolled = FootstepDribble(def, BallParams{}).plan(s);
+  CHECK((rolled.footstep.p_W - rolling.footstep.p_W).norm() < 1e-9);
+}
+
 TEST_CASE("footstep dribble: a close ball is touched softer rather than stepped round") {
   FootstepDribbleDef def = shipped();
   // Standing (the feet level), the ball 0.4 m ahead in the left foot's lane:

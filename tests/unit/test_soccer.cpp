@@ -118,6 +118,36 @@ TEST_CASE("a rolling ball decelerates at 0.6 rho g / r and stops where v^2/2a sa
   CHECK(predict_rolling_ball(Eigen::Vector2d::Zero(), v, p, 1.0).norm() == Approx(5.0 - 0.5 * a));
 }
 
+TEST_CASE("a sliding ball: backspin lowers its rolling speed, and it is predicted nearer than taken as rolling") {
+  BallParams p;
+  const double k = p.inertia_factor, r = p.radius;
+  const Eigen::Vector2d v(1.5, 0.0);
+  // Rolling without slip along +x: the spin about +y is v/r, and nothing changes.
+  const Eigen::Vector3d rolling = rolling_angular_velocity(Eigen::Vector3d(1.5, 0.0, 0.0), r);
+  CHECK(rolling_velocity_after_slip(v, rolling, p).isApprox(v));
+  CHECK(predict_sliding_ball(Eigen::Vector2d::Zero(), v, rolling, p, 3.0, 0.7)
+            .isApprox(predict_rolling_ball(Eigen::Vector2d::Zero(), v, p, 0.7)));
+  // No spin: it rolls on at v/(1 + k); backspin of v/r: at (1 − k)/(1 + k) of v.
+  CHECK(rolling_velocity_after_slip(v, Eigen::Vector3d::Zero(), p).x() == Approx(1.5 / (1.0 + k)));
+  const Eigen::Vector3d backspin = -rolling;
+  const Eigen::Vector2d v_roll = rolling_velocity_after_slip(v, backspin, p);
+  CHECK(v_roll.x() == Approx(1.5 * (1.0 - k) / (1.0 + k)));
+  CHECK(v_roll.y() == Approx(0.0).margin(1e-12));
+  // Slid at 3 m/s² for (1.5 − v_roll)/3 s, then rolled: nearer than as rolling, and as the two phases add up.
+  const double a_slide = 3.0, t = 0.7;
+  const double t_slide = (1.5 - v_roll.x()) / a_slide;
+  const Eigen::Vector2d slid = predict_sliding_ball(Eigen::Vector2d::Zero(), v, backspin, p, a_slide, t);
+  const Eigen::Vector2d after_slide(0.5 * (1.5 + v_roll.x()) * t_slide, 0.0);
+  CHECK(slid.isApprox(predict_rolling_ball(after_slide, v_roll, p, t - t_slide)));
+  CHECK(slid.x() < predict_rolling_ball(Eigen::Vector2d::Zero(), v, p, t).x() - 0.3);
+  // Within the slide: v·t less half the slide's deceleration·t².
+  CHECK(predict_sliding_ball(Eigen::Vector2d::Zero(), v, backspin, p, a_slide, 0.1).x() ==
+        Approx(1.5 * 0.1 - 0.5 * a_slide * 0.01));
+  // Off (no slide deceleration): taken as rolling.
+  CHECK(predict_sliding_ball(Eigen::Vector2d::Zero(), v, backspin, p, 0.0, t)
+            .isApprox(predict_rolling_ball(Eigen::Vector2d::Zero(), v, p, t)));
+}
+
 TEST_CASE("intercepting a ball: at rest it is where it lies — rolling away it is met farther on") {
   BallParams p;
   const Intercept still = intercept_rolling_ball(Eigen::Vector2d(4.0, 0.0), Eigen::Vector2d::Zero(), p,

@@ -47,6 +47,12 @@ double FootstepDribble::toe_speed_for_travel(double travel) const {
   return 0.5 * (lo + hi);
 }
 
+Eigen::Vector2d FootstepDribble::predict(const DribbleSituation& s, double t) const {
+  // A ball whose spin is unknown (zero) while it moves is taken as rolling.
+  if (s.w_WBall.isZero() && !s.v_WBall.isZero()) return predict_rolling_ball(s.p_WBall, s.v_WBall, ball_, t);
+  return predict_sliding_ball(s.p_WBall, s.v_WBall, s.w_WBall, ball_, def_.slide_deceleration, t);
+}
+
 double FootstepDribble::turn_toward(double heading, const DribbleSituation& s) const {
   return std::clamp(wrap_angle(heading - s.stance_yaw), -def_.max_turn, def_.max_turn);
 }
@@ -207,7 +213,7 @@ void FootstepDribble::line_up(const DribbleSituation& s, double aim, double behi
   // left to the touch share the way evenly: k of them, odd when the ball
   // foot swings now, even when the other does.
   const Eigen::Vector2d p_WBallNext =
-      predict_rolling_ball(s.p_WBall, s.v_WBall, ball_, (1.0 + def_.touch_share) * s.step_time);
+      predict(s, (1.0 + def_.touch_share) * s.step_time);
   const double heading = aim + lane_steer(s, p_WBallNext, aim);
   const double turn = turn_toward(heading, s);
   const double frame = s.stance_yaw + 0.5 * turn;
@@ -349,7 +355,7 @@ bool FootstepDribble::try_touch(const DribbleSituation& s, const Eigen::Vector2d
 DribbleStep FootstepDribble::plan(const DribbleSituation& s) const {
   DribbleStep out;
   const double t_touch = def_.touch_share * s.step_time;
-  const Eigen::Vector2d p_WBallAtTouch = predict_rolling_ball(s.p_WBall, s.v_WBall, ball_, t_touch);
+  const Eigen::Vector2d p_WBallAtTouch = predict(s, t_touch);
   const Eigen::Vector2d to_aim = s.p_WAim - p_WBallAtTouch;
   const double aim = std::atan2(to_aim.y(), to_aim.x());
   const double off_aim = wrap_angle(aim - s.stance_yaw);

@@ -108,6 +108,7 @@ const Fields<FootstepDribbleDef>& footstep_dribble_fields() {
       {"fallback_within_bounds", &F::fallback_within_bounds}, {"line_steer", &F::line_steer, C::kNonNegative},
       {"max_line_steer", &F::max_line_steer, C::kNonNegative}, {"line_back", &F::line_back, C::kNonNegative},
       {"line_turn_slow", &F::line_turn_slow, C::kNonNegative},
+      {"slide_deceleration", &F::slide_deceleration, C::kNonNegative},
       {"behind_distance", &F::behind_distance, C::kPositive}, {"side_pass", &F::side_pass, C::kPositive},
       {"side_pass_switch", &F::side_pass_switch, C::kNonNegative},
       {"side_pass_clearance", &F::side_pass_clearance, C::kNonNegative},

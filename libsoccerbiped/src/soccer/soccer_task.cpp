@@ -118,6 +118,7 @@ void SoccerTask::plan_dribble_step(const CharacterState& s, const BallState& bal
   if (walk.planned_step_time > 0.0) d.step_time = walk.planned_step_time;
   d.p_WBall = ball.p_WBl.head<2>();
   d.v_WBall = ball.v_WBl.head<2>();
+  d.w_WBall = ball.w_WBl;
   d.p_WAim = target_W_;
   d.lining_up = dribble_step_kind_ && *dribble_step_kind_ != DribbleStep::Kind::kApproach;
   const DribbleStep step = footsteps_.plan(d);

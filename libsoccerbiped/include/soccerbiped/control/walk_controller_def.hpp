@@ -181,9 +181,12 @@ struct CapturePointDef {
   /// the landing then has at least `touch_landing` [s] (the step is lengthened
   /// for it). When the command gives no time, the touch comes at
   /// `touch_share` of the step, or later if the foot's way to the run would
-  /// need more than `touch_acceleration` [m/s²] (the stance foot would slip).
+  /// need more than `touch_acceleration` [m/s²]; the landing after it is
+  /// timed by the same bound. Walking steps peak near 30; in the footstep
+  /// dribble 22 cut the touch step from 0.63 to 0.58 s with no more falls,
+  /// 30 fell in 12 of 40 (the foot strays from its path onto the ball).
   double touch_run = 0.05, touch_follow = 0.03, touch_landing = 0.15, touch_share = 0.55;
-  double touch_acceleration = 15.0;
+  double touch_acceleration = 22.0;
   double touch_descent = 0.05;  ///< after a touch's landing path, the step lasts at least this [s]
   bool velocity_feedforward = true;    ///< the servos damp toward the path's joint velocities
   bool gravity_feedforward = true;     ///< the swing servos carry the leg's weight

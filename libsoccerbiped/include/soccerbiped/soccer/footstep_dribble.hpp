@@ -46,6 +46,7 @@ struct DribbleSituation {
   double step_time = 0.5;                               ///< the coming step's expected duration [s]
   Eigen::Vector2d p_WBall = Eigen::Vector2d::Zero();    ///< [m], W
   Eigen::Vector2d v_WBall = Eigen::Vector2d::Zero();    ///< [m/s], W
+  Eigen::Vector3d w_WBall = Eigen::Vector3d::Zero();    ///< its spin [rad/s], W (zero: taken as rolling)
   Eigen::Vector2d p_WAim = Eigen::Vector2d::Zero();     ///< where the ball should go [m], W
   bool lining_up = false;                               ///< the last step lined up or touched
 };
@@ -85,6 +86,8 @@ class FootstepDribble {
                          const Bounds& b) const;
   /// The landing `forward` ahead and `outward` to the swing side, in the frame of the stance yaw plus half of `turn` [m].
   Eigen::Vector2d landing_at(const DribbleSituation& s, double turn, double forward, double outward) const;
+  /// Where the ball will be in `t` [s] [m], W: sliding, then rolling (slide_deceleration).
+  Eigen::Vector2d predict(const DribbleSituation& s, double t) const;
   /// A turn toward `heading` [rad], at most max_turn.
   double turn_toward(double heading, const DribbleSituation& s) const;
   /// How far the ball lies outside the sole with its ankle at `p_WAnkle`,

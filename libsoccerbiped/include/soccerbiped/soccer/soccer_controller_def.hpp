@@ -141,7 +141,7 @@ struct FootstepDribbleDef {
   /// How far a touch sends the ball: travel_strides strides of two steps of
   /// stride_share of the longest step, less travel_correction times how much
   /// farther than that the touching foot has to reach [m].
-  double travel_strides = 1.0, stride_share = 0.9, travel_correction = 0.5;
+  double travel_strides = 0.75, stride_share = 0.9, travel_correction = 0.5;
   /// For a ball nearer than that the touch is harder by travel_correction_near
   /// times how much nearer (0: no harder than a stride's touch).
   double travel_correction_near = 0.5;
@@ -165,6 +165,13 @@ struct FootstepDribbleDef {
   /// near and off to the side is not passed before the walker faces its
   /// line (0: full steps while it turns).
   double line_turn_slow = 0.0;
+  /// The ball may still slide after a touch: its velocity runs at this
+  /// deceleration [m/s²] to the rolling velocity its spin gives
+  /// (predict_sliding_ball) where the planner predicts it (0: taken as
+  /// rolling). The shipped 3 is what ODE and MuJoCo measure after a touch;
+  /// taken as rolling, a just-touched ball was predicted ~0.4 m too far, and
+  /// on MuJoCo the walker stepped into it (experiments.md, 2026-12-25 noon).
+  double slide_deceleration = 0.0;
   /// Lining up from standing, a foot may step back up to line_back [m] and
   /// change the width within round_width_range: with the ball at its toes it
   /// makes room to touch it (0: it keeps the walking bounds and may step on
