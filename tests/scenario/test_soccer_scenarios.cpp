@@ -365,7 +365,7 @@ TEST_CASE("the footstep dribble plays the ball with soft touches and keeps it cl
   // The default dribble's start, a ball 1.5 m ahead and a goal 20 m beyond:
   // the footstep dribble (on the footstep walk) scores with touches shaped by
   // the swing-touch API; the walking-swing taps of the default dribble, in
-  // the same start, launch the ball harder (medians 1.8-1.9 m/s on the three
+  // the same start, launch the ball harder (medians 1.4-1.5 m/s on the three
   // engines against 2.3-3.3 m/s over 12 m).
   const std::string backend = GENERATE(from_range(backend_names()));
   INFO("backend " << backend);
