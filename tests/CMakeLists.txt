@@ -14,6 +14,7 @@ add_executable(soccerbiped_unit_tests
   unit/test_json_text.cpp
   unit/test_footstep_def.cpp
   unit/test_footstep_dribble.cpp
+  unit/test_footstep_kick.cpp
   unit/test_fall_detector.cpp
   unit/test_kinematics.cpp
   unit/test_leg_ik.cpp
@@ -194,6 +195,9 @@ if(SOCCERBIPED_BUILD_EXAMPLES)
   sb_cli_test("dribble: the footstep dribble on the SIMBICON walk is refused" ${_d} 2
     "dribble_footstep.json: /footstep_dribble/enabled: the footstep dribble needs the footstep walk \\(--balance capture-point\\)"
     --controller ${PROJECT_SOURCE_DIR}/libsoccerbiped/data/controllers/dribble_footstep.json)
+  sb_cli_test("kick: the kick on placed feet on the SIMBICON walk is refused" ${_k} 2
+    "kick_footstep.json: /footstep_kick/enabled: the kick on placed feet needs the footstep walk \\(--balance capture-point\\)"
+    --controller ${PROJECT_SOURCE_DIR}/libsoccerbiped/data/controllers/kick_footstep.json)
   sb_cli_test("dribble: ball off any field" ${_d} 2 "--ball: .* m is off any field \\(at most 1000 m" --ball 1e308,0)
   sb_cli_test("kick: goal off any field" ${_k} 2 "--goal: .* m is off any field" --goal 5000,0)
   sb_cli_test("dribble: NaN goal" ${_d} 2 "--goal: " --goal 20,nan)

@@ -53,7 +53,48 @@ Scenario footstep_dribble(const std::string& backend, Eigen::Vector2d ball, Eige
   return s;
 }
 
+// The kick on placed feet, on the footstep walk and the human-feet character.
+Scenario footstep_kick(const std::string& backend, Eigen::Vector2d ball, Eigen::Vector2d target, double distance) {
+  Scenario s = kick(backend, ball, target);
+  s.goal.reset();
+  s.kick_target_W = target;
+  s.kick_distance = distance;
+  s.duration = 25.0;
+  s.character = human_feet_character();
+  s.controller = capture_point_walk_controller(s.character);
+  s.soccer = load_soccer_controller_file(SOCCERBIPED_SOURCE_DATA_DIR "/controllers/kick_footstep.json");
+  return s;
+}
+
 }  // namespace
+
+TEST_CASE("the kick on placed feet sends the ball along the aim, as far as its law says on ODE and Bullet",
+          "[scenario][soccer]") {
+  // The stance foot placed beside the ball and a strike along the aim from
+  // a wind-up: the ball leaves within 0.03 rad of the target's bearing on
+  // every engine (ODE, Bullet: 0.007-0.017; the reshaped SIMBICON kick aims
+  // by ±3 cm of contact offset). The law (kick_footstep.json) was measured on
+  // ODE and Bullet, where the ball rests within 3% of the distance asked;
+  // MuJoCo's ball rolls 20-37% farther for the same strike.
+  const std::string backend = GENERATE(from_range(backend_names()));
+  INFO("backend " << backend);
+  const Eigen::Vector2d ball(3.0, 0.0), target(30.0, 3.0);
+  const double bearing = std::atan2(target.y() - ball.y(), target.x() - ball.x());
+  std::vector<double> rests;
+  for (const double distance : {3.0, 6.0}) {
+    INFO("distance " << distance);
+    const ScenarioReport r = run_scenario(footstep_kick(backend, ball, target, distance), backends());
+    CHECK_FALSE(r.fell);
+    REQUIRE(r.kick);
+    CHECK(r.kick->walking_after);
+    CHECK(std::abs(r.kick->launch_direction - bearing) <= 0.03);
+    CHECK(r.unplanned_contacts.empty());
+    REQUIRE(r.kick->rest_distance);
+    rests.push_back(*r.kick->rest_distance);
+    if (backend != "mujoco") CHECK(*r.kick->rest_distance == Approx(distance).epsilon(0.1));
+  }
+  CHECK(rests[1] > rests[0] + 2.0);
+}
 
 TEST_CASE("the penalty kick: ball 3 m ahead, goal 11 m beyond it", "[scenario][soccer]") {
   const std::string backend = GENERATE(from_range(backend_names()));

@@ -360,12 +360,21 @@ void CapturePointBalance::begin_touch(const SwingTouch& touch, double step_time,
   // The toe is rigid on the flat foot, turned as it will land.
   const Eigen::Vector2d toe_xy = rotation2(m.landing_yaw) * toe_offset_F_.head<2>();
   m.touch_ankle_W = touch.p_W - Eigen::Vector3d(toe_xy.x(), toe_xy.y(), toe_offset_F_.z());
+  m.touch_wind_up_W = touch.wind_up_W;
+  m.touch_wind_up_time = touch.wind_up_W ? touch.wind_up_time : 0.0;
+  const Eigen::Vector3d p_run = m.touch_ankle_W - m.touch_v_W * def_.touch_run;
   if (touch.time) {
     m.touch_time = *touch.time;
-    return;
+  } else if (touch.wind_up_W) {
+    // From rest at the wind-up, a quintic ending at speed V over distance d
+    // swings back first when it takes longer than 2.5·d/V: it takes that.
+    const double d = (p_run - *touch.wind_up_W).norm();
+    const double V = std::max(m.touch_v_W.norm(), 1e-3);
+    m.touch_time = std::max(step_time, touch.wind_up_time) + 2.5 * d / V + def_.touch_run;
+  } else {
+    const double approach = quintic_time((p_run - m.swing.p).norm());
+    m.touch_time = std::max(def_.touch_share * m.step_duration, step_time + approach + def_.touch_run);
   }
-  const double approach = quintic_time((m.touch_ankle_W - m.touch_v_W * def_.touch_run - m.swing.p).norm());
-  m.touch_time = std::max(def_.touch_share * m.step_duration, step_time + approach + def_.touch_run);
   // The landing gets its time, as gentle as the approach (to the landing as
   // planned now; fixed for the step, or a longer step would ask for more).
   const Eigen::Vector3d p_follow = m.touch_ankle_W + m.touch_v_W * def_.touch_follow;
@@ -376,7 +385,9 @@ void CapturePointBalance::begin_touch(const SwingTouch& touch, double step_time,
 void CapturePointBalance::track_touch(const BalanceInputs& in, CapturePointMemory& m) const {
   const double t_next = in.step_time + dt_;
   const double run_start = m.touch_time - def_.touch_run;
-  if (t_next < run_start) {
+  if (m.touch_wind_up_W && t_next < m.touch_wind_up_time) {
+    m.swing = min_jerk_step(m.swing, *m.touch_wind_up_W, Eigen::Vector3d::Zero(), m.touch_wind_up_time - in.step_time, dt_);
+  } else if (t_next < run_start) {
     // To the start of the run, arriving at the touch's velocity.
     const Eigen::Vector3d p_run = m.touch_ankle_W - m.touch_v_W * def_.touch_run;
     m.swing = min_jerk_step(m.swing, p_run, m.touch_v_W, run_start - in.step_time, dt_);
@@ -392,14 +403,19 @@ void CapturePointBalance::swing_leg_targets(const BalanceInputs& in, const Captu
   const int sw = index_of(in.swing);
   const int hip = legs_.hip[sw], knee = legs_.knee[sw], ankle = legs_.ankle[sw];
   const Eigen::Vector3d& p_WHip = s.joints[hip].anchor_W;
-  const Eigen::Quaterniond q_WF = in.q_WCsw;  // the IK's frame: +y is the knee axis
+  // The IK's frame (+y is the knee axis): the swing frame, which turns with
+  // the pelvis. A strike (a touch with a wind-up) is framed by its landing
+  // yaw instead: its fast swing turns the pelvis, and the toe turned with it
+  // sent the ball along the toe's face (ODE), up to 0.3 rad off the aim.
+  const bool strike = m.touch_active && m.touch_wind_up_W.has_value();
+  const Eigen::Quaterniond q_WF = strike ? heading_rotation(m.landing_yaw) : in.q_WCsw;
   const Eigen::Vector3d p_HA_F = q_WF.conjugate() * (m.swing.p - p_WHip);
   const LegIkSolution ik = solve_leg_ik(legs_.geometry[sw], p_HA_F);
-  pose->q[hip] = ik.q_FT;
+  pose->q[hip] = strike ? in.q_WCsw.conjugate() * q_WF * ik.q_FT : ik.q_FT;  // the servos' frame is the swing frame
   pose->character_frame[hip] = true;
   pose->q[knee] = Eigen::Quaterniond(Eigen::AngleAxisd(ik.knee, Eigen::Vector3d::UnitY()));
   pose->character_frame[knee] = false;
-  pose->q[ankle] = heading_rotation(m.landing_yaw - heading_of(q_WF));  // sole flat, turned to land
+  pose->q[ankle] = heading_rotation(m.landing_yaw - heading_of(in.q_WCsw));  // sole flat, turned to land
   pose->character_frame[ankle] = true;
   pose->gain_scale[hip] = def_.swing_hip_gain_scale;
   pose->gain_scale[knee] = def_.swing_knee_gain_scale;

@@ -112,6 +112,14 @@ void validate_scenario(const Scenario& s) {
   if (s.skill == ScenarioSkill::kDribble && s.soccer && s.soccer->footstep_dribble.enabled && !footstep_walk)
     throw DataError(s.soccer->source, "/footstep_dribble/enabled",
                     "the footstep dribble needs the footstep walk (--balance capture-point)");
+  if (s.skill == ScenarioSkill::kKick && s.soccer && s.soccer->footstep_kick.enabled) {
+    if (!footstep_walk)
+      throw DataError(s.soccer->source, "/footstep_kick/enabled",
+                      "the kick on placed feet needs the footstep walk (--balance capture-point)");
+    if (!s.soccer->footstep_dribble.enabled)
+      throw DataError(s.soccer->source, "/footstep_kick/enabled",
+                      "the kick on placed feet is planned by the footstep dribble: enable /footstep_dribble too");
+  }
 }
 
 }  // namespace soccerbiped

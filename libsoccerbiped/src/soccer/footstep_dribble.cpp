@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <vector>
 
 #include "soccerbiped/model/heading.hpp"
 #include "soccerbiped/soccer/ball_prediction.hpp"
@@ -45,6 +46,21 @@ double FootstepDribble::toe_speed_for_travel(double travel) const {
     (travel_for_toe_speed(mid) < travel ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
+}
+
+double FootstepDribble::kick_toe_speed_for_travel(double travel) const {
+  const std::vector<Eigen::Vector2d>& law = kick_.travel_by_toe_speed;
+  if (travel <= law.front().y()) return law.front().x();
+  for (std::size_t i = 1; i < law.size(); ++i) {
+    if (travel > law[i].y()) continue;
+    const double share = (travel - law[i - 1].y()) / (law[i].y() - law[i - 1].y());
+    return law[i - 1].x() + share * (law[i].x() - law[i - 1].x());
+  }
+  return law.back().x();
+}
+
+double FootstepDribble::toe_speed_for(double travel, const DribbleSituation& s) const {
+  return s.kick_travel ? kick_toe_speed_for_travel(travel) : toe_speed_for_travel(travel);
 }
 
 Eigen::Vector2d FootstepDribble::predict(const DribbleSituation& s, double t) const {
@@ -322,27 +338,38 @@ bool FootstepDribble::try_touch(const DribbleSituation& s, const Eigen::Vector2d
                                 double travel, double nominal_behind, DribbleStep* out) const {
   const double stride = def_.step_length_range.y() * def_.stride_share;
   const double direction = s.stance_yaw + std::clamp(off_aim, -def_.max_direction, def_.max_direction);
-  const double turn = turn_toward(direction, s);
+  // A strike's foot lands turned to its direction: the ball leaves along the
+  // foot (ODE), and turned at most max_turn it left up to 0.2 rad off the aim.
+  const double turn = s.kick_travel ? wrap_angle(direction - s.stance_yaw) : turn_toward(direction, s);
   // A ball that lies farther than a stride gets a softer touch (a nearer one
   // a harder touch by travel_correction_near).
   const double reach = (p_WBallAtTouch - nominal_behind * unit(direction) - s.p_WStance).dot(unit(s.stance_yaw));
   const double beyond = reach - stride;  // how much farther than a stride the foot reaches
-  const double correction = beyond > 0.0 ? def_.travel_correction : def_.travel_correction_near;
-  const double v_wanted = toe_speed_for_travel(std::max(0.0, travel - correction * beyond));
-  const Bounds b = bounds(s, def_.max_touch_length);
+  // (A kick is struck for its distance from wherever the foot meets the ball.)
+  const double correction = s.kick_travel ? 0.0 : beyond > 0.0 ? def_.travel_correction : def_.travel_correction_near;
+  const double v_wanted = toe_speed_for(std::max(0.0, travel - correction * beyond), s);
+  const Bounds b = bounds(s, s.kick_travel ? kick_.max_length : def_.max_touch_length);
+  const double fit = s.kick_travel ? kick_.touch_fit : def_.touch_fit;
   // Softer touches land the foot farther behind the ball (it follows
   // through less): from standing, where the first step is short. (Walking,
   // a softened touch is a reach for a ball that got ahead, and the toe
   // misses it.)
   constexpr int kSofter = 6;
-  const double v_least = def_.soften_to_fit && standing(b) ? def_.toe_speed_range.x() : v_wanted;
+  // (A softened kick falls short: it is struck at its speed or not at all.)
+  const double v_least = def_.soften_to_fit && standing(b) && !s.kick_travel ? def_.toe_speed_range.x() : v_wanted;
   for (int i = 0; i <= kSofter; ++i) {
     const double v_toe = v_wanted + (v_least - v_wanted) * i / kSofter;
     const double behind = def_.landing_offset - def_.landing_follow * v_toe;
     const Eigen::Vector2d p_WLanding = p_WBallAtTouch - behind * unit(direction);
     const double outside = beyond_bounds(p_WLanding, s, turn, b);
-    if (outside <= def_.touch_fit) {
+    if (outside <= fit) {
       touch(p_WBallAtTouch, direction, v_toe, out);
+      if (s.kick_travel && kick_.wind_up_time > 0.0) {
+        // Back and up from where the swing starts, along the strike.
+        const Eigen::Vector2d p = s.p_WSwing - kick_.wind_up_back * unit(direction);
+        out->touch->wind_up_W = Eigen::Vector3d(p.x(), p.y(), kick_.wind_up_height);
+        out->touch->wind_up_time = kick_.wind_up_time;
+      }
       out->footstep.p_W = outside > 0.0 ? within(p_WLanding, s, turn, b) : p_WLanding;
       out->footstep.yaw = s.stance_yaw + turn;
       return true;
@@ -362,12 +389,17 @@ DribbleStep FootstepDribble::plan(const DribbleSituation& s) const {
 
   // How hard a touch would be: a stride's worth, or past the aim point near it (the shot).
   const double stride = def_.step_length_range.y() * def_.stride_share;
-  const double travel = to_aim.norm() < def_.shot_distance ? to_aim.norm() + def_.shot_extra
-                                                           : def_.travel_strides * 2.0 * stride;
-  const double nominal_behind = def_.landing_offset - def_.landing_follow * toe_speed_for_travel(travel);
+  const double travel = s.kick_travel                         ? *s.kick_travel
+                        : to_aim.norm() < def_.shot_distance ? to_aim.norm() + def_.shot_extra
+                                                             : def_.travel_strides * 2.0 * stride;
+  const double nominal_behind = def_.landing_offset - def_.landing_follow * toe_speed_for(travel, s);
 
-  // 1. This foot reaches the ball: play it toward the aim (as far as the foot can turn).
-  if (std::abs(off_aim) <= def_.max_direction + def_.max_turn &&
+  // 1. This foot reaches the ball: play it toward the aim (as far as the foot
+  // can turn; a kick only along the aim, from a stance foot within
+  // max_off_aim of it).
+  const double max_off_aim =
+      s.kick_travel ? std::min(kick_.max_off_aim, def_.max_direction) : def_.max_direction + def_.max_turn;
+  if (std::abs(off_aim) <= max_off_aim &&
       try_touch(s, p_WBallAtTouch, off_aim, travel, nominal_behind, &out))
     return out;
   // 2. Behind the ball on its line, facing its way: line a foot up with it.

@@ -124,6 +124,20 @@ const Fields<FootstepDribbleDef>& footstep_dribble_fields() {
   return f;
 }
 
+const Fields<FootstepKickDef>& footstep_kick_fields() {
+  using F = FootstepKickDef;
+  using C = Check;
+  static const Fields<F> f{{"enabled", &F::enabled},
+                           {"goal_extra", &F::goal_extra, C::kNonNegative},
+                           {"max_length", &F::max_length, C::kPositive},
+                           {"touch_fit", &F::touch_fit, C::kNonNegative},
+                           {"wind_up_back", &F::wind_up_back},
+                           {"wind_up_height", &F::wind_up_height, C::kPositive},
+                           {"wind_up_time", &F::wind_up_time, C::kNonNegative},
+                           {"max_off_aim", &F::max_off_aim, C::kNonNegative}};
+  return f;
+}
+
 const Fields<KickDef>& kick_fields() {
   using K = KickDef;
   using C = Check;
@@ -251,6 +265,27 @@ void read_strength_table(const JsonNode& n, KickDef* k, std::vector<std::string>
   }
 }
 
+void read_travel_table(const JsonNode& n, FootstepKickDef* k, std::vector<std::string>* missing) {
+  if (!n.has("travel_by_toe_speed")) {
+    if (missing) missing->push_back(n.path() + "/travel_by_toe_speed");
+    return;
+  }
+  const JsonNode t = n.at("travel_by_toe_speed");
+  const std::size_t count = t.array_size();
+  if (count < 2) t.fail("must have at least two [toe speed, travel] points");
+  k->travel_by_toe_speed.clear();
+  for (std::size_t i = 0; i < count; ++i) {
+    const JsonNode p = t.at(i);
+    p.array_size(2);
+    const double speed = p.at(std::size_t{0}).positive();
+    const double travel = p.at(std::size_t{1}).positive();
+    if (!k->travel_by_toe_speed.empty() &&
+        (speed <= k->travel_by_toe_speed.back().x() || travel <= k->travel_by_toe_speed.back().y()))
+      p.fail("toe speeds and travels must both increase");
+    k->travel_by_toe_speed.emplace_back(speed, travel);
+  }
+}
+
 const char* leg_name(KickLeg leg) {
   switch (leg) {
     case KickLeg::kLeft: return "left";
@@ -283,6 +318,11 @@ SoccerControllerDef parse_soccer_controller(const std::string& json_text, const 
   // Optional: a skill without it dribbles on the walk's own steps.
   if (root.has("footstep_dribble"))
     read_fields(root.at("footstep_dribble"), footstep_dribble_fields(), &def.footstep_dribble, missing);
+  if (root.has("footstep_kick")) {
+    const JsonNode k = root.at("footstep_kick");
+    read_fields(k, footstep_kick_fields(), &def.footstep_kick, missing);
+    read_travel_table(k, &def.footstep_kick, missing);
+  }
   if (root.has("kick")) {
     const JsonNode k = root.at("kick");
     read_fields(k, kick_fields(), &def.kick, missing);
@@ -299,11 +339,16 @@ std::string soccer_controller_to_json(const SoccerControllerDef& def) {
   json table = json::array();
   for (const Eigen::Vector2d& p : def.kick.strength_by_distance) table.push_back({p.x(), p.y()});
   kick["strength_by_distance"] = std::move(table);
+  json footstep_kick = write_fields(def.footstep_kick, footstep_kick_fields());
+  json travel = json::array();
+  for (const Eigen::Vector2d& p : def.footstep_kick.travel_by_toe_speed) travel.push_back({p.x(), p.y()});
+  footstep_kick["travel_by_toe_speed"] = std::move(travel);
   const json doc{{"schema", "soccerbiped.soccer/1"},
                  {"name", def.name},
                  {"approach", write_fields(def.approach, approach_fields())},
                  {"dribble", write_fields(def.dribble, dribble_fields())},
                  {"footstep_dribble", write_fields(def.footstep_dribble, footstep_dribble_fields())},
+                 {"footstep_kick", std::move(footstep_kick)},
                  {"kick", std::move(kick)}};
   return doc.dump(2);
 }

@@ -29,7 +29,7 @@ SoccerTask::SoccerTask(const CharacterModel& model, SoccerControllerDef def, Soc
       legs_(find_leg_joints(model, "soccer task")),
       approach_ctl_(def_.approach, ball),
       kick_(def_.kick),
-      footsteps_(def_.footstep_dribble, ball),
+      footsteps_(def_.footstep_dribble, def_.footstep_kick, ball),
       step_length_(def_.kick.initial_step_length) {
   for (int b = 0; b < static_cast<int>(model_.bodies.size()); ++b) {
     const FootSide f = model_.bodies[b].foot;
@@ -72,7 +72,7 @@ WalkCommand SoccerTask::update(const CharacterState& s, const BallState& ball, c
   // The swing foot's lateral direction: left of the heading the walk steers to.
   const Eigen::Vector2d left(-std::sin(walk.heading_reference), std::cos(walk.heading_reference));
   observe_contact(s, ball, walk, left);
-  if (footstep_dribble()) observe_touch(s, ball, walk);
+  if (footstep_plans()) observe_touch(s, ball, walk);
   update_dribble_phase();
   if (phase_ == TaskPhase::kDone && !done_heading_) done_heading_ = walk.heading_reference;
   return command(s, ball, walk, left);
@@ -98,11 +98,12 @@ void SoccerTask::on_touchdown(const CharacterState& s, const BallState& ball, co
   advance_after_step(ball, walk);
   stride_scale_ = 1.0;
   const double next_step = next_step_length(s, walk);
-  if (footstep_dribble()) {
+  if (footstep_plans()) {
+    if (footstep_kick()) advance_footstep_kick(ball);
     dribble_step_.reset();
     // The first steps are the walk's own, straight on: a plan entered from a standing start falls.
-    if (!first && phase_ == TaskPhase::kDribble && walk.steps_taken >= def_.footstep_dribble.entry_steps)
-      plan_dribble_step(s, ball, walk);
+    const bool planning = phase_ == TaskPhase::kDribble || (footstep_kick() && phase_ == TaskPhase::kApproach);
+    if (!first && planning && walk.steps_taken >= def_.footstep_dribble.entry_steps) plan_dribble_step(s, ball, walk);
     return;
   }
   if (!first && phase_ != TaskPhase::kDone && phase_ != TaskPhase::kRecover) plan_step(s, ball, walk, next_step);
@@ -121,6 +122,7 @@ void SoccerTask::plan_dribble_step(const CharacterState& s, const BallState& bal
   d.w_WBall = ball.w_WBl;
   d.p_WAim = target_W_;
   d.lining_up = dribble_step_kind_ && *dribble_step_kind_ != DribbleStep::Kind::kApproach;
+  if (footstep_kick()) d.kick_travel = kick_travel(ball);
   const DribbleStep step = footsteps_.plan(d);
   if (step.kind == DribbleStep::Kind::kApproach && !kicks_.empty() &&
       (!dribble_step_kind_ || *dribble_step_kind_ != DribbleStep::Kind::kApproach))
@@ -128,20 +130,51 @@ void SoccerTask::plan_dribble_step(const CharacterState& s, const BallState& bal
   dribble_step_kind_ = step.kind;
   dribble_step_ = step;
   if (!step.touch) return;
-  // A touch is a tap in the report: planned toe speed now, contact when it comes.
+  // A touch is a tap in the report (a kick's strike, the kick): planned toe
+  // speed now, contact when it comes.
   KickRecord k;
   k.start_time = s.time;
   k.strength = step.toe_speed;
   k.com_speed = s.v_WCom.head<2>().dot(Eigen::Vector2d(std::cos(step.direction), std::sin(step.direction)));
   k.leg = walk.swing;
   kicks_.push_back(k);
-  ++taps_;
+  if (footstep_kick()) phase_ = TaskPhase::kKick;
+  else ++taps_;
+}
+
+double SoccerTask::kick_travel(const BallState& ball) const {
+  if (kick_distance_) return *kick_distance_;
+  return (target_W_ - ball.p_WBl.head<2>()).norm() + def_.footstep_kick.goal_extra;
+}
+
+void SoccerTask::advance_footstep_kick(const BallState& ball) {
+  // After the strike step: recover on the walk's own steps if the ball left
+  // the foot, else line up and strike again.
+  if (phase_ == TaskPhase::kKick) {
+    if (kicked_) {
+      phase_ = TaskPhase::kRecover;
+      recover_steps_left_ = def_.kick.post_kick_steps;
+    } else {
+      kicks_.pop_back();  // the foot missed the ball: no kick
+      phase_ = TaskPhase::kApproach;
+    }
+  } else if (phase_ == TaskPhase::kRecover) {
+    if (--recover_steps_left_ <= 0) phase_ = TaskPhase::kDone;
+  } else if (phase_ == TaskPhase::kDone && may_kick_again() &&
+             ball.v_WBl.head<2>().norm() < def_.kick.rekick_ball_speed) {
+    kicked_ = false;  // the ball stopped short: go and kick it again
+    done_heading_.reset();
+    phase_ = TaskPhase::kApproach;
+  }
 }
 
 void SoccerTask::observe_touch(const CharacterState& s, const BallState& ball, const GaitStatus& walk) {
   if (!dribble_step_ || !dribble_step_->touch || kicks_.empty()) return;
   KickRecord& k = kicks_.back();
-  if (k.contact_time || !leg_touches_ball(s, walk.swing)) return;
+  const bool touching = leg_touches_ball(s, walk.swing);
+  // A kick's strike is a kick once the ball has left the foot.
+  if (footstep_kick() && k.contact_time && !touching) kicked_ = true;
+  if (k.contact_time || !touching) return;
   const BodyState& toe = s.bodies[toe_body_[index_of(walk.swing)]];
   k.contact_time = s.time;
   k.foot_speed = toe.v_WB.norm();
@@ -267,7 +300,7 @@ double SoccerTask::stride_scale_for(double ahead, double next_step, Side swing, 
 
 bool SoccerTask::contact_planned(Side leg, const GaitStatus& walk) const {
   if (kick_.active() && !kicks_.empty() && kicks_.back().leg == leg) return true;  // a kick or a tap
-  return footstep_dribble() && dribble_step_ && dribble_step_->touch && walk.swing == leg;  // a touch
+  return footstep_plans() && dribble_step_ && dribble_step_->touch && walk.swing == leg;  // a touch
 }
 
 void SoccerTask::observe_contact(const CharacterState& s, const BallState& ball, const GaitStatus& walk,
@@ -333,6 +366,10 @@ WalkCommand SoccerTask::command(const CharacterState& s, const BallState& ball, 
   c.heading = approach_.heading;
   c.speed = approach_.speed;
   c.lateral_speed = approach_.lateral_speed;
+  if (footstep_kick() && (phase_ == TaskPhase::kApproach || phase_ == TaskPhase::kKick)) {
+    footstep_command(s, walk, &c);
+    return c;
+  }
   switch (phase_) {
     case TaskPhase::kDone:
     case TaskPhase::kRecover:
@@ -352,15 +389,7 @@ WalkCommand SoccerTask::command(const CharacterState& s, const BallState& ball, 
     case TaskPhase::kDribble:
       c.speed = def_.dribble.speed;
       if (footstep_dribble()) {
-        c.speed = def_.footstep_dribble.speed;
-        c.lateral_speed = 0.0;
-        c.heading = walk.heading_reference;
-        if (!dribble_step_) break;
-        c.heading = dribble_step_->footstep.yaw;
-        c.footstep_W = dribble_step_->footstep;
-        c.swing_touch = dribble_step_->touch;
-        c.ball_step = dribble_step_->touch.has_value();
-        if (s.time < touch_boost_until_) c.swing_gain_boost = def_.footstep_dribble.touch_boost_scale;
+        footstep_command(s, walk, &c);
         break;
       }
       [[fallthrough]];
@@ -371,6 +400,20 @@ WalkCommand SoccerTask::command(const CharacterState& s, const BallState& ball, 
       break;
   }
   return c;
+}
+
+void SoccerTask::footstep_command(const CharacterState& s, const GaitStatus& walk, WalkCommand* c) const {
+  c->speed = def_.footstep_dribble.speed;
+  c->lateral_speed = 0.0;
+  c->heading = walk.heading_reference;
+  c->ball_step = false;
+  // Before the first plan: the walk's own steps, straight on.
+  if (!dribble_step_) return;
+  c->heading = dribble_step_->footstep.yaw;
+  c->footstep_W = dribble_step_->footstep;
+  c->swing_touch = dribble_step_->touch;
+  c->ball_step = dribble_step_->touch.has_value();
+  if (s.time < touch_boost_until_) c->swing_gain_boost = def_.footstep_dribble.touch_boost_scale;
 }
 
 SwingAdjust SoccerTask::walking_swing(const CharacterState& s, const BallState& ball, const GaitStatus& walk,

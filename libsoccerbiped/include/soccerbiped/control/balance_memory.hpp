@@ -71,6 +71,8 @@ struct CapturePointMemory {
   Eigen::Vector3d touch_v_W = Eigen::Vector3d::Zero();      ///< [m/s]
   double touch_time = 0.0;                                  ///< from the step's start [s]
   double touch_landing_time = 0.0;                          ///< the foot is over the landing then, from the step's start [s]
+  std::optional<Eigen::Vector3d> touch_wind_up_W;           ///< a strike's wind-up point [m], W
+  double touch_wind_up_time = 0.0;                          ///< reached then, from the step's start [s]
 };
 
 struct BalanceMemory {

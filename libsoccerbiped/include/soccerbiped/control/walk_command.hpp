@@ -50,6 +50,12 @@ struct SwingTouch {
   Eigen::Vector3d v_W = Eigen::Vector3d::Zero();  ///< its velocity there [m/s], W
   /// When, from the step's start [s]; empty: the walk's choice (a share of the step).
   std::optional<double> time;
+  /// A strike's wind-up (a kick): the ankle first goes to wind_up_W [m], W,
+  /// arriving there at rest wind_up_time [s] after the step's start, while
+  /// the stance foot takes the weight; from there it accelerates to the
+  /// touch's velocity without swinging back again.
+  std::optional<Eigen::Vector3d> wind_up_W;
+  double wind_up_time = 0.0;
 };
 
 /// Walk targets set by a program or a higher-level skill.

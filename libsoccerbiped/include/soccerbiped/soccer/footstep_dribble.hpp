@@ -49,6 +49,9 @@ struct DribbleSituation {
   Eigen::Vector3d w_WBall = Eigen::Vector3d::Zero();    ///< its spin [rad/s], W (zero: taken as rolling)
   Eigen::Vector2d p_WAim = Eigen::Vector2d::Zero();     ///< where the ball should go [m], W
   bool lining_up = false;                               ///< the last step lined up or touched
+  /// A kick (FootstepKickDef): the touch strikes the ball this far [m] by the
+  /// kick's law, from a stance foot beside it (empty: a dribble's touch).
+  std::optional<double> kick_travel;
 };
 
 /// The step planned for it.
@@ -64,6 +67,9 @@ struct DribbleStep {
 class FootstepDribble {
  public:
   FootstepDribble(const FootstepDribbleDef& def, const BallParams& ball) : def_(def), ball_(ball) {}
+  /// With a kick's law and bounds, for situations that ask for a kick.
+  FootstepDribble(const FootstepDribbleDef& def, const FootstepKickDef& kick, const BallParams& ball)
+      : def_(def), kick_(kick), ball_(ball) {}
 
   DribbleStep plan(const DribbleSituation& s) const;
 
@@ -71,6 +77,9 @@ class FootstepDribble {
   double travel_for_toe_speed(double v_toe) const;
   /// The toe speed (within toe_speed_range) whose touch sends the ball `travel` [m].
   double toe_speed_for_travel(double travel) const;
+  /// The toe speed of a strike that sends the ball `travel` [m] by the kick's
+  /// law (FootstepKickDef::travel_by_toe_speed), within its speeds.
+  double kick_toe_speed_for_travel(double travel) const;
 
  private:
   /// A step's bounds: forward [least, most] and outward [least, most] [m].
@@ -128,7 +137,11 @@ class FootstepDribble {
   void line_up(const DribbleSituation& s, double aim, double behind, DribbleStep* out) const;
   void approach(const DribbleSituation& s, const Eigen::Vector2d& p_WBall, double aim, DribbleStep* out) const;
 
+  /// The touch's toe speed for `travel` [m]: a kick's or a dribble's.
+  double toe_speed_for(double travel, const DribbleSituation& s) const;
+
   FootstepDribbleDef def_;
+  FootstepKickDef kick_;
   BallParams ball_;
 };
 

@@ -226,6 +226,39 @@ struct FootstepDribbleDef {
   double touch_boost_scale = 1.0, touch_boost_time = 0.0;
 };
 
+/// The kick on placed feet (the footstep walk, `--balance capture-point`):
+/// the footstep dribble's planner lines the walker up behind the ball toward
+/// the target, the stance foot lands beside the ball, and the swing foot
+/// strikes it with a swing touch at the toe speed the measured law gives
+/// for the distance, then lands past where the ball was. After it the walk's
+/// own steps (KickDef::post_kick_steps, approach_speed) recover.
+/// controllers/kick_footstep.json.
+struct FootstepKickDef {
+  bool enabled = false;  ///< off: a kick skill kicks with KickDef's reshaped walking step
+  /// The measured law: the ball's travel from contact to rest [m] for a
+  /// strike at toe speed v_toe [m/s], as [v_toe, travel] points, both
+  /// rising, linear between them; the strike's toe speed stays within the
+  /// table's first and last speeds.
+  std::vector<Eigen::Vector2d> travel_by_toe_speed{{1.0, 1.0}, {3.0, 8.0}, {5.0, 20.0}};
+  /// Toward a goal the ball is sent goal_extra [m] past the goal's centre
+  /// (it still rolls at the line; an open-field kick is sent its distance).
+  double goal_extra = 3.0;
+  /// The strike step lands at most max_length [m] ahead of the stance
+  /// ankle; a strike whose landing lies at most touch_fit [m] beyond the
+  /// step's bounds still strikes, landing at the nearest point within them.
+  double max_length = 0.45, touch_fit = 0.1;
+  /// The wind-up (wind_up_time > 0): the swing ankle first goes wind_up_back
+  /// [m] behind where it starts, along the strike, up to wind_up_height [m]
+  /// above the ground, arriving at rest wind_up_time [s] into the step; the
+  /// strike then accelerates from there (0: straight from the start).
+  double wind_up_back = 0.0, wind_up_height = 0.15, wind_up_time = 0.0;
+  /// It strikes along the aim only from a stance foot within max_off_aim
+  /// [rad] of it (and FootstepDribbleDef::max_direction), else it lines up
+  /// on; the striking foot lands turned to the aim (the ball leaves along
+  /// the foot).
+  double max_off_aim = 0.4;
+};
+
 /// Which leg kicks: a fixed one, or the one about to swing with the ball in its lane.
 enum class KickLeg { kLeft, kRight, kAuto };
 
@@ -307,6 +340,7 @@ struct SoccerControllerDef {
   ApproachDef approach;
   DribbleDef dribble;
   FootstepDribbleDef footstep_dribble;
+  FootstepKickDef footstep_kick;
   KickDef kick;
 };
 

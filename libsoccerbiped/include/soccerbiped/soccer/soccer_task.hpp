@@ -89,6 +89,16 @@ class SoccerTask {
   bool contact_planned(Side leg, const GaitStatus& walk) const;
   void update_dribble_phase();
   bool footstep_dribble() const { return skill_ == SoccerSkill::kDribble && def_.footstep_dribble.enabled; }
+  /// The kick on placed feet (FootstepKickDef), planned by the footstep dribble's planner.
+  bool footstep_kick() const {
+    return skill_ == SoccerSkill::kKick && def_.footstep_kick.enabled && def_.footstep_dribble.enabled;
+  }
+  bool footstep_plans() const { return footstep_dribble() || footstep_kick(); }
+  /// How far the footstep kick sends the ball [m]: the commanded distance, or past the goal.
+  double kick_travel(const BallState& ball) const;
+  void advance_footstep_kick(const BallState& ball);
+  /// The planned footstep (and touch) of this step, as a walk command.
+  void footstep_command(const CharacterState& s, const GaitStatus& walk, WalkCommand* c) const;
   void plan_dribble_step(const CharacterState& s, const BallState& ball, const GaitStatus& walk);
   void observe_touch(const CharacterState& s, const BallState& ball, const GaitStatus& walk);
   WalkCommand command(const CharacterState& s, const BallState& ball, const GaitStatus& walk,
