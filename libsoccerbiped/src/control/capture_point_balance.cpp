@@ -403,19 +403,14 @@ void CapturePointBalance::swing_leg_targets(const BalanceInputs& in, const Captu
   const int sw = index_of(in.swing);
   const int hip = legs_.hip[sw], knee = legs_.knee[sw], ankle = legs_.ankle[sw];
   const Eigen::Vector3d& p_WHip = s.joints[hip].anchor_W;
-  // The IK's frame (+y is the knee axis): the swing frame, which turns with
-  // the pelvis. A strike (a touch with a wind-up) is framed by its landing
-  // yaw instead: its fast swing turns the pelvis, and the toe turned with it
-  // sent the ball along the toe's face (ODE), up to 0.3 rad off the aim.
-  const bool strike = m.touch_active && m.touch_wind_up_W.has_value();
-  const Eigen::Quaterniond q_WF = strike ? heading_rotation(m.landing_yaw) : in.q_WCsw;
+  const Eigen::Quaterniond q_WF = in.q_WCsw;  // the IK's frame: +y is the knee axis
   const Eigen::Vector3d p_HA_F = q_WF.conjugate() * (m.swing.p - p_WHip);
   const LegIkSolution ik = solve_leg_ik(legs_.geometry[sw], p_HA_F);
-  pose->q[hip] = strike ? in.q_WCsw.conjugate() * q_WF * ik.q_FT : ik.q_FT;  // the servos' frame is the swing frame
+  pose->q[hip] = ik.q_FT;
   pose->character_frame[hip] = true;
   pose->q[knee] = Eigen::Quaterniond(Eigen::AngleAxisd(ik.knee, Eigen::Vector3d::UnitY()));
   pose->character_frame[knee] = false;
-  pose->q[ankle] = heading_rotation(m.landing_yaw - heading_of(in.q_WCsw));  // sole flat, turned to land
+  pose->q[ankle] = heading_rotation(m.landing_yaw - heading_of(q_WF));  // sole flat, turned to land
   pose->character_frame[ankle] = true;
   pose->gain_scale[hip] = def_.swing_hip_gain_scale;
   pose->gain_scale[knee] = def_.swing_knee_gain_scale;

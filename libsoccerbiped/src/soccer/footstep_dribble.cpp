@@ -348,7 +348,11 @@ bool FootstepDribble::try_touch(const DribbleSituation& s, const Eigen::Vector2d
   // (A kick is struck for its distance from wherever the foot meets the ball.)
   const double correction = s.kick_travel ? 0.0 : beyond > 0.0 ? def_.travel_correction : def_.travel_correction_near;
   const double v_wanted = toe_speed_for(std::max(0.0, travel - correction * beyond), s);
-  const Bounds b = bounds(s, s.kick_travel ? kick_.max_length : def_.max_touch_length);
+  Bounds b = bounds(s, s.kick_travel ? kick_.max_length : def_.max_touch_length);
+  // A strike may land up to max_length ahead whatever the last step was:
+  // the walk recovers from it on steps of its own (from standing, the
+  // start_step bound kept the walker stepping on the spot before the ball).
+  if (s.kick_travel) b.forward.y() = std::max(b.forward.y(), kick_.max_length);
   const double fit = s.kick_travel ? kick_.touch_fit : def_.touch_fit;
   // Softer touches land the foot farther behind the ball (it follows
   // through less): from standing, where the first step is short. (Walking,
