@@ -34,6 +34,23 @@ void validate_footstep_plan(const Scenario& s) {
                       fmt::format("must be within ±{} rad per step, got {}", kMaxFootstepTurn, s.footstep_turns[i]));
 }
 
+// The footstep dribble and the kick on placed feet plan footsteps and swing
+// touches only the footstep walk follows.
+void validate_footstep_skills(const Scenario& s) {
+  const bool footstep_walk = s.controller && s.controller->balance == BalanceStrategyKind::kCapturePoint;
+  if (s.skill == ScenarioSkill::kDribble && s.soccer && s.soccer->footstep_dribble.enabled && !footstep_walk)
+    throw DataError(s.soccer->source, "/footstep_dribble/enabled",
+                    "the footstep dribble needs the footstep walk (--balance capture-point)");
+  if (s.skill == ScenarioSkill::kKick && s.soccer && s.soccer->footstep_kick.enabled) {
+    if (!footstep_walk)
+      throw DataError(s.soccer->source, "/footstep_kick/enabled",
+                      "the kick on placed feet needs the footstep walk (--balance capture-point)");
+    if (!s.soccer->footstep_dribble.enabled)
+      throw DataError(s.soccer->source, "/footstep_kick/enabled",
+                      "the kick on placed feet is planned by the footstep dribble: enable /footstep_dribble too");
+  }
+}
+
 }  // namespace
 
 void validate_scenario(const Scenario& s) {
@@ -107,19 +124,7 @@ void validate_scenario(const Scenario& s) {
   if (s.skill == ScenarioSkill::kKick && !s.goal && !s.kick_target_W)
     throw DataError("scenario", "goal", "a kick needs a goal or a target");
   if (!(s.linger >= 0) || !std::isfinite(s.linger)) throw DataError("scenario", "linger", "must be >= 0");
-  // The footstep dribble plans footsteps and swing touches only the footstep walk follows.
-  const bool footstep_walk = s.controller && s.controller->balance == BalanceStrategyKind::kCapturePoint;
-  if (s.skill == ScenarioSkill::kDribble && s.soccer && s.soccer->footstep_dribble.enabled && !footstep_walk)
-    throw DataError(s.soccer->source, "/footstep_dribble/enabled",
-                    "the footstep dribble needs the footstep walk (--balance capture-point)");
-  if (s.skill == ScenarioSkill::kKick && s.soccer && s.soccer->footstep_kick.enabled) {
-    if (!footstep_walk)
-      throw DataError(s.soccer->source, "/footstep_kick/enabled",
-                      "the kick on placed feet needs the footstep walk (--balance capture-point)");
-    if (!s.soccer->footstep_dribble.enabled)
-      throw DataError(s.soccer->source, "/footstep_kick/enabled",
-                      "the kick on placed feet is planned by the footstep dribble: enable /footstep_dribble too");
-  }
+  validate_footstep_skills(s);
 }
 
 }  // namespace soccerbiped

@@ -21,6 +21,11 @@
 ///            steps round to it); the directions from between the feet,
 ///            spot turns only from standing
 ///
+/// A kick (DribbleSituation::kick_travel, FootstepKickDef) is planned the
+/// same way, its touch a strike: along the aim only, at the toe speed of the
+/// kick's measured law for the distance, from a wind-up, the foot landing
+/// turned to the aim and up to FootstepKickDef::max_length ahead.
+///
 /// Every step stays within what the footstep walk is measured to land: its
 /// length and width near the last step's, its turn bounded. Everything is in
 /// the world frame W; a step is framed by the stance foot's yaw turned half
